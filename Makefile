@@ -1,0 +1,75 @@
+# fcsim -- see README.md.  `make` builds build/fcsim and build/libfcsim.a.
+CC      ?= cc
+OPT     ?= -O2
+WARN    := -Wall -Wextra -Wshadow -Wconversion -Werror
+# -ffp-contract=off: no fused multiply-add, so that gcc and clang, -O0 and
+# -O2 give the same bits.
+CFLAGS  ?= $(OPT)
+ALL_CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(WARN) \
+              -Iinclude -Isrc $(CFLAGS)
+LDLIBS  := -lm
+PREFIX  ?= /usr/local
+BUILD   ?= build
+
+LIB_SRC := src/err.c src/util.c src/num.c src/lineio.c src/csv.c src/ini.c \
+           src/csvtab.c src/table.c src/converter.c src/engine.c \
+           src/vehicle.c src/cycle.c src/roadload.c src/driveline.c \
+           src/hydraulics.c src/auxiliaries.c src/sim.c src/report.c \
+           src/vdi2198.c
+LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
+HEADERS := $(wildcard include/*.h src/*.h src/*.def)
+
+TEST_SRC := $(wildcard tests/unit/*.c)
+TEST_OBJ := $(TEST_SRC:tests/unit/%.c=$(BUILD)/obj/test_%.o)
+REF_CYCLE   := cycles/vdi2198.csv
+REF_VEHICLE := data/tmsn-alf-3500/vehicle.ini
+
+.PHONY: all run test install clean cycles
+all: $(BUILD)/fcsim $(BUILD)/libfcsim.a
+
+$(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj:
+	mkdir -p $@
+
+$(BUILD)/libfcsim.a: $(LIB_OBJ)
+	@rm -f $@
+	@echo "  AR      $@"
+	@ar rcs $@ $^
+
+$(BUILD)/fcsim: $(BUILD)/obj/main.o $(BUILD)/libfcsim.a
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+
+$(BUILD)/obj/test_%.o: tests/unit/%.c $(HEADERS) tests/unit/check.h \
+                       tests/unit/tests.def | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -Itests/unit -c $< -o $@
+
+$(BUILD)/unit_tests: $(TEST_OBJ) $(BUILD)/libfcsim.a
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+
+# The reference truck on the VDI 2198 cycle.
+run: $(BUILD)/fcsim
+	$(BUILD)/fcsim $(REF_CYCLE) $(REF_VEHICLE)
+
+# Every test; the last line is "N passed, M failed".
+test: $(BUILD)/fcsim $(BUILD)/unit_tests
+	@sh tests/run.sh $(BUILD)
+
+# Regenerate the committed cycle from the generator's defaults.
+cycles: $(BUILD)/fcsim
+	$(BUILD)/fcsim cycle vdi2198 -o $(REF_CYCLE)
+
+clean:
+	rm -rf $(BUILD)
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib \
+	           $(DESTDIR)$(PREFIX)/include
+	install -m 755 $(BUILD)/fcsim $(DESTDIR)$(PREFIX)/bin/fcsim
+	install -m 644 $(BUILD)/libfcsim.a $(DESTDIR)$(PREFIX)/lib/libfcsim.a
+	install -m 644 include/fcsim.h $(DESTDIR)$(PREFIX)/include/fcsim.h

@@ -1,0 +1,396 @@
+/*
+ * fcsim.h -- backward-facing drive-cycle fuel-consumption simulator.
+ *
+ * This header is the manual of the library.  Everything a caller can use
+ * is declared here; everything else is internal.
+ *
+ * Model in one paragraph: a drive cycle (time, speed, optional grade, gear,
+ * fork lift speed, steering, measured hydraulic power) is walked interval
+ * by interval, backwards from the wheels: road load -> driveline -> torque
+ * converter (closed-form solution per table segment) -> engine speed and
+ * torque (plus work hydraulics, auxiliaries and engine inertia) -> fuel
+ * from a bilinear engine map.  docs/model.md gives every equation.
+ *
+ * Conventions
+ *  - Every function that can fail returns an fcsim_status.  FCSIM_OK is 0.
+ *  - Functions that take an `fcsim_error *err` fill it on failure (err may
+ *    be NULL if the caller does not want the details).  The error carries
+ *    the file (or option) name, line, column and a message that says what
+ *    is wrong and how to fix it, and the same as one line in err->text:
+ *        PATH:LINE:COL: message     (or PATH:LINE: / PATH: when unknown)
+ *  - Handles are opaque.  Whoever receives a handle through an `out`
+ *    argument owns it and frees it with the matching _free function.
+ *    _free functions accept NULL.
+ *  - On failure no handle is returned (*out is set to NULL) and nothing
+ *    leaks.
+ *  - The library never prints, never exits and never aborts.  It allocates
+ *    with malloc/free only.  It never writes files: output is formatted
+ *    into caller-supplied buffers.
+ *  - Thread safety: a vehicle and a cycle are never modified by a run, so
+ *    any number of threads may run simulations concurrently on the same
+ *    vehicle and cycle.  Creating, cloning, modifying (fcsim_vehicle_set)
+ *    and freeing vehicles must happen on one thread at a time, because
+ *    clones share their loaded tables through a plain reference count.
+ *  - Numbers: SI-like units named in every key (kg, m, rpm, Nm, kW, g/h).
+ *
+ * Edge policy of all tables (converter, full-load curve, fuel map): linear
+ * (1-D) or bilinear (2-D) interpolation inside, clamped to the edge value
+ * outside.  Tables are validated when they are loaded (strictly increasing
+ * axes, full rectilinear grid, finite values), so evaluation cannot fail.
+ */
+#ifndef FCSIM_H
+#define FCSIM_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FCSIM_VERSION "1.0.0"
+
+/* ------------------------------------------------------------------ */
+/* Status codes and errors                                             */
+/* ------------------------------------------------------------------ */
+
+typedef enum fcsim_status {
+    FCSIM_OK = 0,
+    FCSIM_EINPUT = 1,   /* an input file, value or option is invalid     */
+    FCSIM_EIO = 2,      /* a file could not be opened or read            */
+    FCSIM_ENOMEM = 3,   /* out of memory                                  */
+    FCSIM_EARG = 4,     /* programming error: NULL or invalid argument   */
+    FCSIM_ESTOPPED = 5  /* the step callback returned non-zero           */
+} fcsim_status;
+
+#define FCSIM_PATH_MAX 1024
+#define FCSIM_MESSAGE_MAX 640
+#define FCSIM_TEXT_MAX (FCSIM_PATH_MAX + FCSIM_MESSAGE_MAX + 48)
+
+typedef struct fcsim_error {
+    fcsim_status status;
+    char path[FCSIM_PATH_MAX];       /* file or option ("--set"); may be "" */
+    long line;                       /* 1-based line, 0 = not applicable   */
+    long col;                        /* 1-based column, 0 = not applicable */
+    char message[FCSIM_MESSAGE_MAX]; /* what is wrong and how to fix it    */
+    char text[FCSIM_TEXT_MAX];       /* "path:line:col: message"           */
+} fcsim_error;
+
+/* Name of a status code, e.g. "input error".  Never NULL. */
+const char *fcsim_status_name(fcsim_status status);
+
+/* ------------------------------------------------------------------ */
+/* Limits (enforced by the readers; beyond them: FCSIM_EINPUT)         */
+/* ------------------------------------------------------------------ */
+
+#define FCSIM_MAX_LINE 65536   /* bytes per line, excluding the newline  */
+#define FCSIM_MAX_FIELDS 256   /* fields per CSV record                  */
+#define FCSIM_MAX_TABLE_ROWS 100000 /* rows of a converter/engine table */
+#define FCSIM_MAX_INCLUDE_DEPTH 8   /* nested vehicle.ini includes       */
+
+/* ------------------------------------------------------------------ */
+/* In-memory files (tests, fuzzing, embedding)                          */
+/* ------------------------------------------------------------------ */
+
+/* A set of named byte buffers that replaces the file system.  Paths are
+ * resolved exactly as for real files (relative to the ini's folder) and
+ * then looked up by exact string comparison.  The caller owns the
+ * buffers; they must outlive every call that uses the set. */
+typedef struct fcsim_memfile {
+    const char *path;
+    const char *data;
+    size_t len;
+} fcsim_memfile;
+
+typedef struct fcsim_memfs {
+    const fcsim_memfile *files;
+    size_t count;
+} fcsim_memfs;
+
+/* ------------------------------------------------------------------ */
+/* Vehicle                                                              */
+/* ------------------------------------------------------------------ */
+
+typedef struct fcsim_vehicle fcsim_vehicle;
+
+/* Load a vehicle.ini and the tables it names (paths relative to the ini's
+ * folder).  Keys are checked one by one as they are read (type, range,
+ * unknown names get the nearest valid name as a hint); relations between
+ * keys (idle < rated <= max speed, ...) are checked when a run starts, so
+ * that fcsim_vehicle_set can change several keys first.
+ * Returns FCSIM_OK, FCSIM_EINPUT (bad content), FCSIM_EIO (cannot read a
+ * file), FCSIM_ENOMEM, FCSIM_EARG (NULL path or out).
+ * On success *out owns a vehicle to be freed with fcsim_vehicle_free. */
+fcsim_status fcsim_vehicle_load(const char *ini_path, fcsim_vehicle **out,
+                                fcsim_error *err);
+
+/* The same, reading every file from `fs` instead of the file system. */
+fcsim_status fcsim_vehicle_load_memfs(const char *ini_path,
+                                      const fcsim_memfs *fs,
+                                      fcsim_vehicle **out, fcsim_error *err);
+
+/* Apply one override "SECTION.KEY=VALUE", validated exactly like the same
+ * line in the file.  Table keys take a path, resolved relative to the
+ * current directory (as a shell argument is) or looked up in the memfs
+ * the vehicle was loaded from.  Errors name `origin` (e.g. "--set") as
+ * their path; origin may be NULL ("--set").  On failure the vehicle is
+ * unchanged.  Returns FCSIM_OK, FCSIM_EINPUT, FCSIM_EIO, FCSIM_ENOMEM,
+ * FCSIM_EARG. */
+fcsim_status fcsim_vehicle_set(fcsim_vehicle *vehicle, const char *assignment,
+                               const char *origin, fcsim_error *err);
+
+/* Check the relations between keys (what a run would check first).
+ * Returns FCSIM_OK or FCSIM_EINPUT. */
+fcsim_status fcsim_vehicle_check(const fcsim_vehicle *vehicle,
+                                 fcsim_error *err);
+
+/* Read a numeric key "SECTION.KEY" into *value (NaN if an optional key is
+ * unset).  Returns FCSIM_OK, or FCSIM_EINPUT if there is no such numeric
+ * key (err says which names are valid). */
+fcsim_status fcsim_vehicle_get(const fcsim_vehicle *vehicle, const char *name,
+                               double *value, fcsim_error *err);
+
+/* Deep copy that shares the loaded tables (cheap).  NULL when out of
+ * memory.  The copy is freed with fcsim_vehicle_free. */
+fcsim_vehicle *fcsim_vehicle_clone(const fcsim_vehicle *vehicle);
+
+/* Files the vehicle was built from (ini files and tables), for callers
+ * that must not overwrite their inputs.  Returns the i-th path, or NULL
+ * past the end.  The strings belong to the vehicle. */
+const char *fcsim_vehicle_file(const fcsim_vehicle *vehicle, size_t i);
+
+void fcsim_vehicle_free(fcsim_vehicle *vehicle);
+
+/* The schema of vehicle.ini, generated from the same table that defines
+ * the keys, defaults and validation. */
+typedef enum fcsim_param_kind {
+    FCSIM_PARAM_REQUIRED = 0, /* number that must be given                 */
+    FCSIM_PARAM_DEFAULT = 1,  /* number with a default value               */
+    FCSIM_PARAM_OPTIONAL = 2, /* number that may stay unset (see help)     */
+    FCSIM_PARAM_TABLE = 3     /* path of a CSV table                       */
+} fcsim_param_kind;
+
+typedef struct fcsim_param_info {
+    const char *section;
+    const char *key;
+    fcsim_param_kind kind;
+    double default_value; /* FCSIM_PARAM_DEFAULT only */
+    double lo, hi;        /* valid range of numbers                         */
+    int lo_open, hi_open; /* non-zero: the bound itself is not allowed      */
+    const char *unit;
+    const char *help;
+} fcsim_param_info;
+
+size_t fcsim_param_count(void);
+/* The i-th key (schema order), or NULL past the end. */
+const fcsim_param_info *fcsim_param(size_t i);
+
+/* ------------------------------------------------------------------ */
+/* Cycle                                                                */
+/* ------------------------------------------------------------------ */
+
+typedef struct fcsim_cycle fcsim_cycle;
+
+/* Load a whole cycle CSV into memory (for repeated runs).  A single run
+ * can stream instead: fcsim_run_file.  Returns FCSIM_OK, FCSIM_EINPUT,
+ * FCSIM_EIO, FCSIM_ENOMEM, FCSIM_EARG.  *out is freed with
+ * fcsim_cycle_free. */
+fcsim_status fcsim_cycle_load(const char *path, fcsim_cycle **out,
+                              fcsim_error *err);
+
+/* The same from a buffer; `name` is used in error messages. */
+fcsim_status fcsim_cycle_load_buffer(const char *data, size_t len,
+                                     const char *name, fcsim_cycle **out,
+                                     fcsim_error *err);
+
+/* Number of rows (intervals + 1). */
+size_t fcsim_cycle_rows(const fcsim_cycle *cycle);
+
+void fcsim_cycle_free(fcsim_cycle *cycle);
+
+/* ------------------------------------------------------------------ */
+/* Results                                                              */
+/* ------------------------------------------------------------------ */
+
+/* Flags of an interval (bit set): each marks an infeasible interval,
+ * counted in the summary. */
+#define FCSIM_FLAG_OVERLOAD 1u  /* engine torque above the full-load curve */
+#define FCSIM_FLAG_OVERSPEED 2u /* engine speed above max_rpm             */
+#define FCSIM_FLAG_NEUTRAL 4u   /* traction demanded with gear N          */
+#define FCSIM_FLAG_LIFT 8u      /* lift flow needs more than max_rpm      */
+
+/* What the converter does in an interval. */
+typedef enum fcsim_mode {
+    FCSIM_MODE_STOP = 0,     /* standstill, gear N                          */
+    FCSIM_MODE_STALL = 1,    /* standstill in gear: converter stalled       */
+    FCSIM_MODE_DRIVE = 2,    /* traction, engine speed set by the converter */
+    FCSIM_MODE_CREEP = 3,    /* traction, engine held at its speed floor    */
+    FCSIM_MODE_BRAKE = 4,    /* moving without traction demand              */
+    FCSIM_MODE_NEUTRAL = 5   /* moving in gear N                            */
+} fcsim_mode;
+
+/* One interval (t[k-1], t[k]], stamped with its end time.  Speeds and
+ * forces are interval means. */
+typedef struct fcsim_step {
+    double time_s;
+    double speed_kmh;        /* mean speed of the interval              */
+    double accel_mps2;
+    double distance_m;       /* cumulative at the end of the interval   */
+    char gear;               /* 'F', 'R' or 'N' (after defaults)         */
+    fcsim_mode mode;
+    double wheel_force_n;    /* road-load demand at the wheels          */
+    double wheel_kw;
+    double turbine_rpm;
+    double turbine_torque_nm; /* delivered by the turbine              */
+    double speed_ratio;      /* turbine / pump speed (0 in N, stall)    */
+    double engine_rpm;
+    double pump_torque_nm;   /* converter impeller torque at the engine */
+    double hydraulic_kw;     /* hydraulic power at the pump outlet      */
+    double aux_kw;           /* auxiliaries at the crank                */
+    double engine_torque_nm;
+    double engine_kw;
+    double fuel_g_per_h;
+    double fuel_g;           /* cumulative                              */
+    unsigned flags;          /* FCSIM_FLAG_*                            */
+} fcsim_step;
+
+/* Energy audit of a run, kJ, signed sums over all intervals.
+ * engine_work = wheel_traction + creep_brake + driveline_loss
+ *             + converter_loss + hydraulic + auxiliaries + engine_inertia
+ * wheel_traction + unmet_traction - brake
+ *             = rolling + aero + grade + towing + kinetic
+ * Both hold to rounding (1e-9 relative is tested). */
+typedef struct fcsim_energy {
+    double wheel_traction;  /* traction delivered at the wheels           */
+    double unmet_traction;  /* traction demanded but not delivered (N)    */
+    double brake;           /* energy the service brakes must absorb      */
+    double rolling;
+    double aero;
+    double grade;
+    double towing;
+    double kinetic;         /* 0.5*phi*m*(v_end^2 - v_start^2)             */
+    double creep_brake;     /* turbine surplus sent to the brakes (signed) */
+    double driveline_loss;
+    double converter_loss;
+    double hydraulic;       /* pump shaft (hydraulic / hydromech. eff.)    */
+    double auxiliaries;
+    double engine_inertia;
+    double engine_work;
+    double fuel;            /* fuel_g * lower heating value                */
+} fcsim_energy;
+
+typedef struct fcsim_summary {
+    double duration_s;
+    double distance_km;
+    double fuel_g;
+    double fuel_l;
+    double fuel_l_per_h;
+    double fuel_l_per_100km;    /* NaN when the distance is zero          */
+    double mean_engine_kw;      /* engine_work / duration                 */
+    unsigned long intervals;
+    unsigned long overload_steps;
+    unsigned long overspeed_steps;
+    unsigned long neutral_traction_steps;
+    unsigned long lift_limited_steps;
+    unsigned long infeasible_steps; /* intervals with any flag (an interval
+                                       can count in several kinds above) */
+    double first_infeasible_s;  /* end time of the first flagged interval,
+                                   NaN when there is none               */
+    fcsim_energy energy_kj;
+} fcsim_summary;
+
+/* ------------------------------------------------------------------ */
+/* Running                                                              */
+/* ------------------------------------------------------------------ */
+
+/* Called once per interval, in time order.  Return 0 to go on, non-zero
+ * to stop the run (the run then returns FCSIM_ESTOPPED). */
+typedef int (*fcsim_step_fn)(void *user, const fcsim_step *step);
+
+/* Run a loaded cycle.  on_step may be NULL.  The vehicle's key relations
+ * are checked first.  Returns FCSIM_OK, FCSIM_EINPUT (vehicle relations,
+ * or a cycle that needs a key the vehicle lacks, e.g. lifting without
+ * [hydraulics] lift_area_cm2), FCSIM_ENOMEM, FCSIM_ESTOPPED, FCSIM_EARG.
+ * *summary is written only on FCSIM_OK. */
+fcsim_status fcsim_run(const fcsim_vehicle *vehicle, const fcsim_cycle *cycle,
+                       fcsim_step_fn on_step, void *user,
+                       fcsim_summary *summary, fcsim_error *err);
+
+/* Run a cycle file while reading it (memory does not grow with its
+ * length).  A bad row stops the run with FCSIM_EINPUT after the steps
+ * before it were reported, so callers that write per-step output must
+ * discard it on failure.  Returns as fcsim_run, plus FCSIM_EIO. */
+fcsim_status fcsim_run_file(const fcsim_vehicle *vehicle,
+                            const char *cycle_path, fcsim_step_fn on_step,
+                            void *user, fcsim_summary *summary,
+                            fcsim_error *err);
+
+/* ------------------------------------------------------------------ */
+/* VDI 2198 cycle generator                                             */
+/* ------------------------------------------------------------------ */
+
+/* Writes a VDI 2198-style cycle CSV (time_s, speed_kmh, gear, lift_mps,
+ * steer) for counterbalance trucks: laps of lift and lower at A, reverse
+ * out with a turn, drive to B, lift and lower, back to A.  Options are set
+ * by their command-line names ("track-m", "fwd-kmh", ...); the list with
+ * defaults, ranges and help is fcsim_vdi2198_option(i). */
+typedef struct fcsim_vdi2198 fcsim_vdi2198;
+
+/* A generator with the default options.  FCSIM_OK, FCSIM_ENOMEM or
+ * FCSIM_EARG; free with fcsim_vdi2198_free. */
+fcsim_status fcsim_vdi2198_new(fcsim_vdi2198 **out);
+void fcsim_vdi2198_free(fcsim_vdi2198 *gen);
+
+/* Set one option from text (strict number, range checked).  FCSIM_OK,
+ * FCSIM_EINPUT (unknown option, bad value) or FCSIM_EARG. */
+fcsim_status fcsim_vdi2198_set(fcsim_vdi2198 *gen, const char *option,
+                               const char *value, fcsim_error *err);
+
+size_t fcsim_vdi2198_option_count(void);
+/* The i-th option (key = option name, section = "vdi2198"), or NULL. */
+const fcsim_param_info *fcsim_vdi2198_option(size_t i);
+
+/* Receives output text; return non-zero to stop. */
+typedef int (*fcsim_emit_fn)(void *user, const char *text, size_t len);
+
+/* Write the whole cycle through `emit` (a header comment with every
+ * option, then the rows).  FCSIM_OK, FCSIM_EINPUT (the lap does not fit
+ * in 3600/cycles-per-hour seconds, or the step does not divide it),
+ * FCSIM_ESTOPPED (emit returned non-zero), FCSIM_EARG. */
+fcsim_status fcsim_vdi2198_write(const fcsim_vdi2198 *gen, fcsim_emit_fn emit,
+                                 void *user, fcsim_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Formatting (into caller buffers; snprintf semantics)                 */
+/* ------------------------------------------------------------------ */
+
+typedef enum fcsim_format {
+    FCSIM_FORMAT_TEXT = 0,
+    FCSIM_FORMAT_JSON = 1,
+    FCSIM_FORMAT_CSV = 2
+} fcsim_format;
+
+/* Write the summary as text (like the article's Figure 35 plus the
+ * energy audit), JSON (one object, spec key names) or CSV (a header line
+ * when `header` is non-zero, then one row).  JSON and CSV numbers are the
+ * shortest decimal form that reads back to the same double; NaN values
+ * are written as null (JSON) or an empty field (CSV).  Returns the length
+ * the full output needs (excluding the NUL); the output was complete iff
+ * that is < size. */
+size_t fcsim_format_summary(char *buf, size_t size,
+                            const fcsim_summary *summary, fcsim_format format,
+                            int header);
+
+/* Per-step CSV: the header line, and one row with fixed decimals per
+ * column (both end with '\n').  Same return convention. */
+size_t fcsim_format_step_header(char *buf, size_t size);
+size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *step);
+
+/* The shortest decimal form of x that strtod reads back to the same
+ * double ("null" for NaN/Inf).  Same return convention. */
+size_t fcsim_format_double(char *buf, size_t size, double x);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FCSIM_H */

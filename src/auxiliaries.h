@@ -1,0 +1,15 @@
+/* auxiliaries.h -- belt and gear driven crank loads (internal). */
+#ifndef FCSIM_AUXILIARIES_H
+#define FCSIM_AUXILIARIES_H
+
+typedef struct aux_params {
+    double rated_rpm;
+    double fan_kw;      /* at rated speed, ~ n^3 */
+    double tpump_kw;    /* transmission charge pump at rated, ~ n */
+    double const_kw;    /* alternator + other */
+} aux_params;
+
+/* Auxiliary power at the crank (kW) at engine speed n (rpm). */
+double aux_power_kw(const aux_params *p, double n);
+
+#endif

@@ -1,0 +1,52 @@
+/* converter.h -- torque-converter table and its closed-form solution
+ * (internal).
+ *
+ * Table: speed ratio nu = n_turbine/n_pump, torque ratio mu, and
+ * mp(nu) = pump torque at 1000 rpm pump speed (T_pump = mp*(n_p/1000)^2).
+ * Traction segments are those from nu = 0 up to the first node where mp
+ * reaches zero (the coupling point).  On each segment mu and mp are
+ * linear, so mu*mp = c2*nu^2 + c1*nu + c0 and the backward problem
+ * "which nu carries turbine torque T_t at turbine speed n_t" is a
+ * quadratic (docs/model.md derives it). */
+#ifndef FCSIM_CONVERTER_H
+#define FCSIM_CONVERTER_H
+
+#include <stddef.h>
+
+#include "fcsim.h"
+
+typedef struct tc_table {
+    size_t n;          /* nodes */
+    double *nu, *mu, *mp;
+    size_t nseg;       /* traction segments: [nu[j], nu[j+1]], j < nseg */
+    double *neg_g;     /* -mu*mp/nu^2 at nodes 0..nseg (increasing; -inf at 0) */
+    double *c0, *c1, *c2; /* mu*mp polynomial of each traction segment */
+    double *nu_hi;     /* upper end of each traction segment (mp >= 0 part) */
+} tc_table;
+
+/* Load and validate a converter CSV (speed_ratio, torque_ratio,
+ * mp1000_nm).  Returns FCSIM_OK or an error status with err filled. */
+fcsim_status tc_load(const char *path, const fcsim_memfs *fs, tc_table *tc,
+                     fcsim_error *err);
+
+void tc_free(tc_table *tc);
+
+typedef struct tc_point {
+    double nu;      /* speed ratio */
+    double mu;      /* torque ratio */
+    double n_pump;  /* rpm */
+    double t_pump;  /* Nm */
+} tc_point;
+
+/* Operating point that delivers turbine torque t_t > 0 at turbine speed
+ * n_t > 0 (closed form, no iteration).  *cache: segment of the last
+ * call. */
+void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
+              tc_point *out);
+
+/* Pump torque and torque ratio when the pump is held at n_pump and the
+ * turbine turns at n_t >= 0 (speed ratio n_t/n_pump, table clamped). */
+void tc_held(const tc_table *tc, double n_t, double n_pump, size_t *cache,
+             tc_point *out);
+
+#endif

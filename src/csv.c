@@ -1,0 +1,221 @@
+/* csv.c -- CSV record reader over lineio. */
+#include "csv.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "err.h"
+#include "num.h"
+#include "util.h"
+
+#define CSV_TEXT_CAP ((size_t)FCSIM_MAX_LINE + FCSIM_MAX_FIELDS + 8)
+
+static fcsim_status csv_init(csv_reader *r, fcsim_error *err)
+{
+    r->text = malloc(CSV_TEXT_CAP);
+    if (!r->text) {
+        lineio_close(&r->io);
+        return err_nomem(err, r->io.name);
+    }
+    r->nfields = 0;
+    r->line = 0;
+    return FCSIM_OK;
+}
+
+fcsim_status csv_open(csv_reader *r, const char *path, const fcsim_memfs *fs,
+                      const char *what, fcsim_error *err)
+{
+    fcsim_status st;
+    memset(r, 0, sizeof *r);
+    st = lineio_open(&r->io, path, fs, what, err);
+    if (st != FCSIM_OK)
+        return st;
+    return csv_init(r, err);
+}
+
+fcsim_status csv_open_buffer(csv_reader *r, const char *data, size_t len,
+                             const char *name, fcsim_error *err)
+{
+    memset(r, 0, sizeof *r);
+    lineio_open_buffer(&r->io, data, len, name);
+    return csv_init(r, err);
+}
+
+void csv_close(csv_reader *r)
+{
+    lineio_close(&r->io);
+    free(r->text);
+    r->text = NULL;
+}
+
+static int is_blank(char c) { return c == ' ' || c == '\t'; }
+
+/* Fail with a located message; returns -1. */
+static int fail(const csv_reader *r, long col, const char *msg,
+                fcsim_error *err)
+{
+    err_set(err, FCSIM_EINPUT, r->io.name, r->line, col, "%s", msg);
+    return -1;
+}
+
+/* Split one line into fields; 0 or -1. */
+static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
+{
+    size_t i = 0, out = 0;
+    r->nfields = 0;
+    for (;;) {
+        csv_field *f;
+        size_t start;
+        while (i < len && is_blank(s[i]))
+            i++;
+        if (r->nfields == FCSIM_MAX_FIELDS)
+            return fail(r, (long)i + 1,
+                        "too many fields (the limit is 256 per line)", err);
+        f = &r->field[r->nfields++];
+        f->col = (long)i + 1;
+        f->s = r->text + out;
+        start = out;
+        if (i < len && s[i] == '"') {
+            long open_col = (long)i + 1;
+            i++;
+            for (;;) {
+                if (i >= len) {
+                    err_set(err, FCSIM_EINPUT, r->io.name, r->line, open_col,
+                            "unterminated quoted field; add the closing '\"' "
+                            "(a quoted field cannot span lines)");
+                    return -1;
+                }
+                if (s[i] == '"') {
+                    if (i + 1 < len && s[i + 1] == '"') {
+                        r->text[out++] = '"';
+                        i += 2;
+                        continue;
+                    }
+                    i++;
+                    break;
+                }
+                r->text[out++] = s[i++];
+            }
+            while (i < len && is_blank(s[i]))
+                i++;
+            if (i < len && s[i] != ',')
+                return fail(r, (long)i + 1,
+                            "unexpected text after a closing quote; put a ',' "
+                            "between fields",
+                            err);
+        } else {
+            size_t end;
+            while (i < len && s[i] != ',') {
+                if (s[i] == '"')
+                    return fail(r, (long)i + 1,
+                                "stray '\"' inside an unquoted field; quote "
+                                "the whole field or remove it",
+                                err);
+                r->text[out++] = s[i++];
+            }
+            end = out;
+            while (end > start && is_blank(r->text[end - 1]))
+                end--;
+            out = end;
+        }
+        f->len = out - start;
+        r->text[out++] = '\0';
+        if (i >= len)
+            break;
+        i++; /* the comma */
+    }
+    r->line_end_col = (long)len + 1;
+    return 0;
+}
+
+int csv_next(csv_reader *r, fcsim_error *err)
+{
+    for (;;) {
+        const char *s;
+        size_t len, i = 0;
+        int got = lineio_next(&r->io, &s, &len, err);
+        if (got <= 0)
+            return got;
+        r->line = r->io.lineno;
+        while (i < len && (is_blank(s[i])))
+            i++;
+        if (i == len || s[i] == '#')
+            continue;
+        return split(r, s, len, err) < 0 ? -1 : 1;
+    }
+}
+
+int csv_map_header(const csv_reader *r, const char *const *names,
+                   const int *required, size_t n, int *index,
+                   const char *what, fcsim_error *err)
+{
+    size_t i, f;
+    for (i = 0; i < n; i++)
+        index[i] = -1;
+    for (f = 0; f < r->nfields; f++) {
+        const csv_field *fd = &r->field[f];
+        if (fd->len == 0) {
+            err_set(err, FCSIM_EINPUT, r->io.name, r->line, fd->col,
+                    "empty column name in the header (a trailing ',' ?); "
+                    "name the column or remove the separator");
+            return -1;
+        }
+        if (fd->s[0] == '_')
+            continue;
+        for (i = 0; i < n; i++)
+            if (strcmp(fd->s, names[i]) == 0)
+                break;
+        if (i == n) {
+            err_set(err, FCSIM_EINPUT, r->io.name, r->line, fd->col,
+                    "unknown column '%s' in %s file; did you mean '%s'? "
+                    "(prefix a column with '_' to keep it as a comment)",
+                    fd->s, what, util_nearest(fd->s, names, n));
+            return -1;
+        }
+        if (index[i] >= 0) {
+            err_set(err, FCSIM_EINPUT, r->io.name, r->line, fd->col,
+                    "duplicate column '%s' (also column %d); remove one",
+                    fd->s, index[i] + 1);
+            return -1;
+        }
+        index[i] = (int)f;
+    }
+    for (i = 0; i < n; i++)
+        if (required[i] && index[i] < 0) {
+            err_set(err, FCSIM_EINPUT, r->io.name, r->line, 0,
+                    "the header has no '%s' column, which a %s file needs",
+                    names[i], what);
+            return -1;
+        }
+    return 0;
+}
+
+int csv_check_width(const csv_reader *r, size_t n, fcsim_error *err)
+{
+    if (r->nfields == n)
+        return 0;
+    if (r->nfields > n) {
+        err_set(err, FCSIM_EINPUT, r->io.name, r->line, r->field[n].col,
+                "%zu fields but the header has %zu columns; remove the extra "
+                "field (or a trailing ',')",
+                r->nfields, n);
+        return -1;
+    }
+    err_set(err, FCSIM_EINPUT, r->io.name, r->line, r->line_end_col,
+            "%zu fields but the header has %zu columns; add the missing "
+            "values",
+            r->nfields, n);
+    return -1;
+}
+
+int csv_number(const csv_reader *r, size_t f, const char *colname,
+               double *out, fcsim_error *err)
+{
+    const csv_field *fd = &r->field[f];
+    num_result nr = num_parse(fd->s, fd->len, out);
+    if (nr == NUM_OK)
+        return 0;
+    err_set(err, FCSIM_EINPUT, r->io.name, r->line, fd->col,
+            "%s value '%.40s' %s", colname, fd->s, num_result_text(nr));
+    return -1;
+}

@@ -1,0 +1,32 @@
+/* csvtab.h -- read a numeric CSV table into columns (internal). */
+#ifndef FCSIM_CSVTAB_H
+#define FCSIM_CSVTAB_H
+
+#include "csv.h"
+
+#define CSVTAB_MAX_COLS 8
+
+typedef struct csvtab {
+    size_t rows;
+    double *col[CSVTAB_MAX_COLS]; /* NULL for absent optional columns */
+    long *line;                   /* source line of each row */
+    long *colpos[CSVTAB_MAX_COLS]; /* source column of each value */
+    const char *path;             /* not owned */
+} csvtab;
+
+/* Read every record of a numeric table.  names/required as for
+ * csv_map_header (ncols <= CSVTAB_MAX_COLS).  At least `min_rows` rows.
+ * Returns FCSIM_OK or an error status (err filled); on error *t holds
+ * nothing to free. */
+fcsim_status csvtab_read(const char *path, const fcsim_memfs *fs,
+                         const char *what, const char *const *names,
+                         const int *required, size_t ncols, size_t min_rows,
+                         csvtab *t, fcsim_error *err);
+
+void csvtab_free(csvtab *t);
+
+/* Check that column c strictly increases; 0 or -1 (err names the row). */
+int csvtab_increasing(const csvtab *t, size_t c, const char *name,
+                      fcsim_error *err);
+
+#endif

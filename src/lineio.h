@@ -1,0 +1,42 @@
+/* lineio.h -- line reader over a file or a buffer (internal).
+ *
+ * Yields lines without their terminator (LF or CRLF), numbered from 1.
+ * A UTF-8 byte-order mark at the start is skipped.  Lines longer than
+ * FCSIM_MAX_LINE bytes, NUL bytes and UTF-16 files are errors.  Files are
+ * read in large blocks, so memory does not grow with the file. */
+#ifndef FCSIM_LINEIO_H
+#define FCSIM_LINEIO_H
+
+#include <stddef.h>
+
+#include "fcsim.h"
+
+typedef struct lineio {
+    const char *name;   /* for messages; not owned */
+    int fd;             /* -1 when reading from memory */
+    const char *mem;    /* memory source */
+    size_t mem_len, mem_pos;
+    char *buf;          /* file source: read buffer */
+    size_t cap, pos, end;
+    int at_eof;
+    long lineno;        /* number of the line last returned */
+} lineio;
+
+/* Open `path` from the file system, or from `fs` when it is not NULL.
+ * `what` says what the file is for ("cycle", "converter table"), used in
+ * messages.  Returns FCSIM_OK, FCSIM_EIO (missing, unreadable, a folder),
+ * FCSIM_ENOMEM.  `name` is kept as a pointer: it must outlive the reader. */
+fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
+                         const char *what, fcsim_error *err);
+
+/* Read from a buffer that outlives the reader. */
+void lineio_open_buffer(lineio *io, const char *data, size_t len,
+                        const char *name);
+
+/* Next line: 1 and (*line, *len) set; 0 at end of input; -1 on error
+ * (err filled).  The line stays valid until the next call. */
+int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err);
+
+void lineio_close(lineio *io);
+
+#endif

@@ -1,0 +1,540 @@
+/* sim.c -- the interval loop: a sequence of named model steps.
+ *
+ * For each interval (row k-1 -> row k):
+ *   motion -> road load -> speed floor (idle, lift flow) -> converter
+ *   (drive, creep, brake, stall) -> hydraulics -> auxiliaries -> engine
+ *   (inertia, full load, fuel) -> accounting -> report.
+ * Everything the loop needs is prepared once in model_prepare; the loop
+ * itself does not allocate. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "auxiliaries.h"
+#include "converter.h"
+#include "cycle.h"
+#include "driveline.h"
+#include "engine.h"
+#include "err.h"
+#include "hydraulics.h"
+#include "roadload.h"
+#include "table.h"
+#include "vehicle.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define RPM_TO_RAD (2 * M_PI / 60)
+
+/* ------------------------------------------------------------------ */
+/* The prepared model                                                   */
+/* ------------------------------------------------------------------ */
+
+typedef struct model {
+    roadload_params road;
+    driveline_params line;
+    hyd_params hyd;
+    aux_params aux;
+    const tc_table *tc;
+    const curve *full_load;
+    grid fuel;          /* g/h over rpm x Nm */
+    int fuel_owned;     /* fuel arrays belong to the model */
+    double idle_rpm, max_rpm, inertia;
+    double density, lhv;
+    const fcsim_vehicle *vehicle;
+} model;
+
+static void model_free(model *m)
+{
+    if (m->fuel_owned)
+        grid_free(&m->fuel);
+}
+
+/* Build the model from a checked vehicle; FCSIM_OK or an error. */
+static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
+                                  fcsim_error *err)
+{
+    const params *p = &v->p;
+    double i_axle = p->driveline_differential_ratio * p->driveline_hub_ratio;
+    double rev = isnan(p->driveline_gear_ratio_reverse)
+                     ? p->driveline_gear_ratio_forward
+                     : p->driveline_gear_ratio_reverse;
+    fcsim_status st = fcsim_vehicle_check(v, err);
+    memset(m, 0, sizeof *m);
+    if (st != FCSIM_OK)
+        return st;
+    m->vehicle = v;
+    m->road.mass = p->vehicle_mass_kg;
+    m->road.f0 = p->vehicle_rolling_coeff;
+    m->road.g = p->vehicle_gravity_m_s2;
+    m->road.half_rho_cda = 0.5 * p->vehicle_air_density_kg_m3 *
+                           p->vehicle_drag_coeff * p->vehicle_frontal_area_m2;
+    m->road.phi = p->vehicle_rotating_mass_factor;
+    m->road.tow = p->vehicle_towing_force_n;
+    m->line.ratio_fwd = p->driveline_gear_ratio_forward * i_axle;
+    m->line.ratio_rev = rev * i_axle;
+    m->line.eff = p->driveline_gearbox_efficiency * p->driveline_axle_efficiency;
+    m->line.radius = p->vehicle_wheel_radius_m;
+    m->hyd.disp_cc = p->hydraulics_pump_displacement_cc;
+    m->hyd.eta_v = p->hydraulics_volumetric_efficiency;
+    m->hyd.eta_hm = p->hydraulics_hydromechanical_efficiency;
+    m->hyd.p_standby = p->hydraulics_standby_pressure_bar;
+    m->hyd.lift_area = p->hydraulics_lift_area_cm2;
+    m->hyd.p_lift = isnan(m->hyd.lift_area)
+                        ? 0
+                        : hyd_lift_pressure(p->hydraulics_lifted_mass_kg,
+                                            m->road.g, m->hyd.lift_area,
+                                            p->hydraulics_lift_efficiency);
+    m->hyd.lift_rpm = p->hydraulics_lift_rpm;
+    m->hyd.steer_kw = p->hydraulics_steer_kw;
+    m->aux.rated_rpm = p->engine_rated_rpm;
+    m->aux.fan_kw = p->auxiliaries_fan_kw_at_rated;
+    m->aux.tpump_kw = p->auxiliaries_transmission_pump_kw_at_rated;
+    m->aux.const_kw = p->auxiliaries_alternator_kw + p->auxiliaries_other_kw;
+    m->tc = &p->converter_table->u.tc;
+    m->full_load = &p->engine_full_load->u.fl;
+    m->idle_rpm = p->engine_idle_rpm;
+    m->max_rpm = isnan(p->engine_max_rpm) ? p->engine_rated_rpm
+                                          : p->engine_max_rpm;
+    m->inertia = p->engine_inertia_kgm2;
+    m->density = p->fuel_density_kg_per_l;
+    m->lhv = p->fuel_lhv_mj_per_kg;
+    if (p->engine_fuel_map->u.fm.is_bsfc) {
+        if (fuelmap_rate_grid(&p->engine_fuel_map->u.fm, m->idle_rpm,
+                              p->engine_idle_fuel_g_per_h, &m->fuel) < 0)
+            return err_nomem(err, p->engine_fuel_map->path);
+        m->fuel_owned = 1;
+    } else {
+        m->fuel = p->engine_fuel_map->u.fm.g;
+    }
+    return FCSIM_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* Run state and one interval's working values                          */
+/* ------------------------------------------------------------------ */
+
+/* Energy accumulators, J, in the order of fcsim_energy. */
+enum {
+    E_TRACTION, E_UNMET, E_BRAKE, E_ROLL, E_AERO, E_GRADE, E_TOW, E_KIN,
+    E_CREEP, E_DRIVELINE, E_CONVERTER, E_HYD, E_AUX, E_INERTIA, E_ENGINE,
+    E_N
+};
+
+typedef struct run {
+    const model *m;
+    const char *source;     /* cycle name for messages */
+    int has_hyd;            /* the cycle has a hyd_kw column */
+    size_t c_tc, c_held, c_fl, c_fx, c_fy; /* lookup caches */
+    double w_prev;          /* engine speed of the last interval, rad/s */
+    double dist, fuel_g;
+    double e[E_N];
+    unsigned long intervals, n_over, n_speed, n_neutral, n_lift, n_bad;
+    double first_bad;
+    double t0;
+    fcsim_step_fn on_step;
+    void *user;
+} run;
+
+typedef struct interval {
+    double dt, v, a;
+    char gear;
+    roadload rl;
+    double n_t, w_t;        /* turbine speed rpm, rad/s */
+    double t_req;           /* turbine torque the wheels need (traction) */
+    int traction;           /* drive or creep */
+    double floor;           /* engine speed floor, rpm */
+    unsigned flags;
+    fcsim_mode mode;
+    double n_e, w_e;        /* engine speed */
+    double nu, t_pump, t_turb;
+    double hyd_kw, t_hyd, aux_kw, t_aux, t_inertia, t_e;
+    double fuel_rate;       /* g/h */
+} interval;
+
+/* ------------------------------------------------------------------ */
+/* The steps                                                            */
+/* ------------------------------------------------------------------ */
+
+/* Interval timing, mean speed, acceleration and gear. */
+static void step_motion(const cycle_row *a, const cycle_row *b,
+                        interval *iv)
+{
+    iv->dt = b->t - a->t;
+    iv->v = 0.5 * (a->v + b->v);
+    iv->a = (b->v - a->v) / iv->dt;
+    iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
+    iv->flags = 0;
+}
+
+/* Wheel force and resistance energies (row b's grade). */
+static void step_roadload(const model *m, const cycle_row *a,
+                          const cycle_row *b, interval *iv)
+{
+    roadload_eval(&m->road, a->v, b->v, iv->dt, b->cos_a, b->sin_a, &iv->rl);
+}
+
+/* Engine speed floor: idle, or what lifting needs; -1 if the vehicle
+ * lacks the data to lift. */
+static int step_speed_floor(const run *r, const cycle_row *b, interval *iv,
+                            fcsim_error *err)
+{
+    const model *m = r->m;
+    double need;
+    iv->floor = m->idle_rpm;
+    if (!(b->lift > 0))
+        return 0;
+    if (isnan(m->hyd.lift_area) || !(m->hyd.disp_cc > 0)) {
+        err_set(err, FCSIM_EINPUT, r->source, b->line, b->lift_col,
+                "lift_mps > 0 needs [hydraulics] %s in the vehicle (%s)",
+                isnan(m->hyd.lift_area) ? "lift_area_cm2" : "pump_displacement_cc",
+                isnan(m->hyd.lift_area) ? "piston area / mast ratio, cm^2"
+                                        : "pump cm^3/rev, > 0");
+        return -1;
+    }
+    need = hyd_lift_rpm(&m->hyd, b->lift);
+    if (need > iv->floor)
+        iv->floor = need;
+    if (!isnan(m->hyd.lift_rpm) && m->hyd.lift_rpm > iv->floor)
+        iv->floor = m->hyd.lift_rpm;
+    if (iv->floor > m->max_rpm) {
+        iv->floor = m->max_rpm;
+        iv->flags |= FCSIM_FLAG_LIFT;
+    }
+    return 0;
+}
+
+/* Converter held at the floor speed: pump torque and turbine torque. */
+static void converter_held(run *r, interval *iv)
+{
+    tc_point pt;
+    tc_held(r->m->tc, iv->n_t, iv->floor, &r->c_held, &pt);
+    iv->n_e = iv->floor;
+    iv->nu = pt.nu;
+    iv->t_pump = pt.t_pump;
+    iv->t_turb = pt.mu * pt.t_pump;
+}
+
+/* Engine speed and converter torques for the interval's mode. */
+static void step_converter(run *r, interval *iv)
+{
+    const model *m = r->m;
+    double i;
+    iv->traction = 0;
+    iv->n_t = iv->w_t = iv->t_req = 0;
+    iv->nu = iv->t_pump = iv->t_turb = 0;
+    iv->n_e = iv->floor;
+    if (iv->gear == 'N') {
+        iv->mode = iv->v > 0 ? FCSIM_MODE_NEUTRAL : FCSIM_MODE_STOP;
+        if (iv->v > 0 && iv->rl.force > 0)
+            iv->flags |= FCSIM_FLAG_NEUTRAL;
+        return;
+    }
+    i = driveline_ratio(&m->line, iv->gear);
+    if (!(iv->v > 0)) {
+        iv->mode = FCSIM_MODE_STALL;
+        converter_held(r, iv);
+        return;
+    }
+    iv->n_t = driveline_turbine_rpm(&m->line, i, iv->v);
+    iv->w_t = iv->n_t * RPM_TO_RAD;
+    if (!(iv->rl.force > 0)) {
+        iv->mode = FCSIM_MODE_BRAKE;
+        converter_held(r, iv);
+        return;
+    }
+    iv->traction = 1;
+    iv->t_req = driveline_turbine_torque(&m->line, i, iv->rl.force);
+    {
+        tc_point pt;
+        tc_solve(m->tc, iv->n_t, iv->t_req, &r->c_tc, &pt);
+        if (pt.n_pump >= iv->floor) {
+            iv->mode = FCSIM_MODE_DRIVE;
+            iv->n_e = pt.n_pump;
+            iv->nu = pt.nu;
+            iv->t_pump = pt.t_pump;
+            iv->t_turb = iv->t_req;
+        } else {
+            iv->mode = FCSIM_MODE_CREEP;
+            converter_held(r, iv);
+        }
+    }
+}
+
+/* Work hydraulics: measured power, or lift/standby plus steering. */
+static void step_hydraulics(const run *r, const cycle_row *b, interval *iv)
+{
+    const model *m = r->m;
+    iv->w_e = iv->n_e * RPM_TO_RAD;
+    iv->hyd_kw = r->has_hyd ? b->hyd_kw
+                            : hyd_power_kw(&m->hyd, iv->n_e, b->lift, b->steer);
+    iv->t_hyd = hyd_shaft_torque(&m->hyd, iv->hyd_kw, iv->w_e);
+}
+
+/* Fan, charge pump, alternator and other crank loads. */
+static void step_auxiliaries(const run *r, interval *iv)
+{
+    iv->aux_kw = aux_power_kw(&r->m->aux, iv->n_e);
+    iv->t_aux = iv->aux_kw * 1000 / iv->w_e;
+}
+
+/* Engine torque, limits and fuel. */
+static void step_engine(run *r, interval *iv)
+{
+    const model *m = r->m;
+    double t_max, t_fuel;
+    iv->t_inertia = m->inertia * (iv->w_e - r->w_prev) / iv->dt;
+    iv->t_e = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
+    t_max = curve_eval(m->full_load, iv->n_e, &r->c_fl);
+    t_fuel = iv->t_e;
+    if (iv->t_e > t_max) {
+        iv->flags |= FCSIM_FLAG_OVERLOAD;
+        t_fuel = t_max;
+    }
+    if (iv->n_e > m->max_rpm)
+        iv->flags |= FCSIM_FLAG_OVERSPEED;
+    iv->fuel_rate = iv->t_e < 0 ? 0
+                                : grid_eval(&m->fuel, iv->n_e, t_fuel,
+                                            &r->c_fx, &r->c_fy);
+    if (iv->fuel_rate < 0)
+        iv->fuel_rate = 0;
+    r->w_prev = iv->w_e;
+}
+
+/* Energy audit, counters, distance and fuel. */
+static void step_account(run *r, const cycle_row *b, const interval *iv)
+{
+    const roadload *rl = &iv->rl;
+    double *e = r->e, dt = iv->dt;
+    double e_wheel = rl->e_roll + rl->e_aero + rl->e_grade + rl->e_tow +
+                     rl->e_kin;
+    double e_pump = iv->t_pump * iv->w_e * dt;
+    double e_tdel = iv->t_turb * iv->w_t * dt;
+    double e_treq = iv->traction ? iv->t_req * iv->w_t * dt : 0;
+    e[E_ROLL] += rl->e_roll;
+    e[E_AERO] += rl->e_aero;
+    e[E_GRADE] += rl->e_grade;
+    e[E_TOW] += rl->e_tow;
+    e[E_KIN] += rl->e_kin;
+    if (iv->v > 0 && rl->force > 0)
+        e[iv->gear == 'N' ? E_UNMET : E_TRACTION] += e_wheel;
+    else
+        e[E_BRAKE] -= e_wheel;
+    if (iv->traction)
+        e[E_DRIVELINE] += e_treq - e_wheel;
+    e[E_CREEP] += e_tdel - e_treq;
+    e[E_CONVERTER] += e_pump - e_tdel;
+    e[E_HYD] += iv->t_hyd * iv->w_e * dt;
+    e[E_AUX] += iv->t_aux * iv->w_e * dt;
+    e[E_INERTIA] += iv->t_inertia * iv->w_e * dt;
+    e[E_ENGINE] += iv->t_e * iv->w_e * dt;
+    r->dist += iv->v * dt;
+    r->fuel_g += iv->fuel_rate * dt / 3600;
+    r->intervals++;
+    r->n_over += (iv->flags & FCSIM_FLAG_OVERLOAD) != 0;
+    r->n_speed += (iv->flags & FCSIM_FLAG_OVERSPEED) != 0;
+    r->n_neutral += (iv->flags & FCSIM_FLAG_NEUTRAL) != 0;
+    r->n_lift += (iv->flags & FCSIM_FLAG_LIFT) != 0;
+    if (iv->flags) {
+        r->n_bad++;
+        if (isnan(r->first_bad))
+            r->first_bad = b->t;
+    }
+}
+
+/* Hand the interval to the caller; 0, or -1 when it asked to stop. */
+static int step_report(const run *r, const cycle_row *b, const interval *iv,
+                       fcsim_error *err)
+{
+    fcsim_step s;
+    if (!r->on_step)
+        return 0;
+    s.time_s = b->t;
+    s.speed_kmh = iv->v * 3.6;
+    s.accel_mps2 = iv->a;
+    s.distance_m = r->dist;
+    s.gear = iv->gear;
+    s.mode = iv->mode;
+    s.wheel_force_n = iv->rl.force;
+    s.wheel_kw = iv->rl.force * iv->v / 1000;
+    s.turbine_rpm = iv->n_t;
+    s.turbine_torque_nm = iv->t_turb;
+    s.speed_ratio = iv->nu;
+    s.engine_rpm = iv->n_e;
+    s.pump_torque_nm = iv->t_pump;
+    s.hydraulic_kw = iv->hyd_kw;
+    s.aux_kw = iv->aux_kw;
+    s.engine_torque_nm = iv->t_e;
+    s.engine_kw = iv->t_e * iv->w_e / 1000;
+    s.fuel_g_per_h = iv->fuel_rate;
+    s.fuel_g = r->fuel_g;
+    s.flags = iv->flags;
+    if (r->on_step(r->user, &s) == 0)
+        return 0;
+    err_set(err, FCSIM_ESTOPPED, r->source, b->line, 0,
+            "the run was stopped by its step callback");
+    return -1;
+}
+
+/* One interval from row a to row b; 0 or -1. */
+static int run_interval(run *r, const cycle_row *a, const cycle_row *b,
+                        fcsim_error *err)
+{
+    interval iv;
+    step_motion(a, b, &iv);
+    step_roadload(r->m, a, b, &iv);
+    if (step_speed_floor(r, b, &iv, err) < 0)
+        return -1;
+    step_converter(r, &iv);
+    step_hydraulics(r, b, &iv);
+    step_auxiliaries(r, &iv);
+    step_engine(r, &iv);
+    step_account(r, b, &iv);
+    return step_report(r, b, &iv, err);
+}
+
+/* ------------------------------------------------------------------ */
+/* Drivers                                                              */
+/* ------------------------------------------------------------------ */
+
+typedef int (*next_row_fn)(void *ctx, cycle_row *row, fcsim_error *err);
+
+static void summarize(const run *r, double t_end, fcsim_summary *s)
+{
+    const model *m = r->m;
+    fcsim_energy *e = &s->energy_kj;
+    memset(s, 0, sizeof *s);
+    s->duration_s = t_end - r->t0;
+    s->distance_km = r->dist / 1000;
+    s->fuel_g = r->fuel_g;
+    s->fuel_l = r->fuel_g / (m->density * 1000);
+    s->fuel_l_per_h = s->fuel_l / (s->duration_s / 3600);
+    s->fuel_l_per_100km =
+        r->dist > 0 ? s->fuel_l / s->distance_km * 100 : NAN;
+    s->mean_engine_kw = r->e[E_ENGINE] / s->duration_s / 1000;
+    s->intervals = r->intervals;
+    s->overload_steps = r->n_over;
+    s->overspeed_steps = r->n_speed;
+    s->neutral_traction_steps = r->n_neutral;
+    s->lift_limited_steps = r->n_lift;
+    s->infeasible_steps = r->n_bad;
+    s->first_infeasible_s = r->first_bad;
+    e->wheel_traction = r->e[E_TRACTION] / 1000;
+    e->unmet_traction = r->e[E_UNMET] / 1000;
+    e->brake = r->e[E_BRAKE] / 1000;
+    e->rolling = r->e[E_ROLL] / 1000;
+    e->aero = r->e[E_AERO] / 1000;
+    e->grade = r->e[E_GRADE] / 1000;
+    e->towing = r->e[E_TOW] / 1000;
+    e->kinetic = r->e[E_KIN] / 1000;
+    e->creep_brake = r->e[E_CREEP] / 1000;
+    e->driveline_loss = r->e[E_DRIVELINE] / 1000;
+    e->converter_loss = r->e[E_CONVERTER] / 1000;
+    e->hydraulic = r->e[E_HYD] / 1000;
+    e->auxiliaries = r->e[E_AUX] / 1000;
+    e->engine_inertia = r->e[E_INERTIA] / 1000;
+    e->engine_work = r->e[E_ENGINE] / 1000;
+    e->fuel = r->fuel_g * m->lhv;
+}
+
+static fcsim_status run_rows(const fcsim_vehicle *v, next_row_fn next,
+                             void *ctx, const char *source, int has_hyd,
+                             fcsim_step_fn on_step, void *user,
+                             fcsim_summary *summary, fcsim_error *err)
+{
+    model m;
+    run r;
+    cycle_row a, b;
+    int got;
+    fcsim_status st = model_prepare(v, &m, err);
+    if (st != FCSIM_OK)
+        return st;
+    memset(&r, 0, sizeof r);
+    r.m = &m;
+    r.source = source;
+    r.has_hyd = has_hyd;
+    r.on_step = on_step;
+    r.user = user;
+    r.first_bad = NAN;
+    r.w_prev = m.idle_rpm * RPM_TO_RAD;
+    got = next(ctx, &a, err);
+    if (got > 0) {
+        r.t0 = a.t;
+        while ((got = next(ctx, &b, err)) > 0) {
+            if (run_interval(&r, &a, &b, err) < 0) {
+                got = -1;
+                break;
+            }
+            a = b;
+        }
+    }
+    if (got == 0 && r.intervals == 0)
+        err_set(err, FCSIM_EINPUT, source, 0, 0,
+                "the cycle has fewer than two data rows; it needs at least "
+                "one interval");
+    if (got == 0 && r.intervals > 0)
+        summarize(&r, a.t, summary);
+    model_free(&m);
+    return got == 0 && r.intervals > 0 ? FCSIM_OK : err->status;
+}
+
+typedef struct mem_src {
+    const fcsim_cycle *c;
+    size_t i;
+} mem_src;
+
+static int next_mem(void *ctx, cycle_row *row, fcsim_error *err)
+{
+    mem_src *s = ctx;
+    (void)err;
+    if (s->i >= s->c->n)
+        return 0;
+    *row = s->c->rows[s->i++];
+    return 1;
+}
+
+static int next_file(void *ctx, cycle_row *row, fcsim_error *err)
+{
+    return cycle_reader_next(ctx, row, err);
+}
+
+fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
+                       fcsim_step_fn on_step, void *user,
+                       fcsim_summary *summary, fcsim_error *err)
+{
+    fcsim_error local;
+    mem_src src;
+    if (!err)
+        err = &local;
+    if (!v || !c || !summary)
+        return err_set(err, FCSIM_EARG, NULL, 0, 0, "fcsim_run: NULL argument");
+    src.c = c;
+    src.i = 0;
+    return run_rows(v, next_mem, &src, c->name, c->has_hyd, on_step, user,
+                    summary, err);
+}
+
+fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
+                            fcsim_step_fn on_step, void *user,
+                            fcsim_summary *summary, fcsim_error *err)
+{
+    fcsim_error local;
+    cycle_reader rd;
+    fcsim_status st;
+    if (!err)
+        err = &local;
+    if (!v || !path || !summary)
+        return err_set(err, FCSIM_EARG, NULL, 0, 0,
+                       "fcsim_run_file: NULL argument");
+    st = fcsim_vehicle_check(v, err);
+    if (st != FCSIM_OK)
+        return st;
+    st = cycle_reader_open(&rd, path, err);
+    if (st != FCSIM_OK)
+        return st;
+    st = run_rows(v, next_file, &rd, path, rd.col[CC_HYD] >= 0, on_step, user,
+                  summary, err);
+    cycle_reader_close(&rd);
+    return st;
+}

@@ -1,0 +1,27 @@
+/* util.h -- small string and path helpers (internal). */
+#ifndef FCSIM_UTIL_H
+#define FCSIM_UTIL_H
+
+#include <stddef.h>
+
+/* malloc'd copy of s (NULL when out of memory). */
+char *util_strdup(const char *s);
+
+/* malloc'd copy of the first n bytes of s, NUL-terminated. */
+char *util_strndup(const char *s, size_t n);
+
+/* Levenshtein distance between a and b (case-insensitive). */
+size_t util_edit_distance(const char *a, const char *b);
+
+/* The candidate nearest to `word` by edit distance (first on ties), or
+ * NULL when n == 0. */
+const char *util_nearest(const char *word, const char *const *cands, size_t n);
+
+/* malloc'd folder part of a path: "a/b.ini" -> "a", "b.ini" -> ".". */
+char *util_dirname(const char *path);
+
+/* malloc'd "dir/rel", or a copy of rel when rel is absolute or dir is
+ * NULL/"" (NULL when out of memory). */
+char *util_path_join(const char *dir, const char *rel);
+
+#endif

@@ -1,0 +1,30 @@
+# cycles/vdi2198.csv is exactly the generator's output with its defaults
+run cycle vdi2198 -o gen.csv
+exit_is 0
+same_bytes gen.csv "$ROOT/cycles/vdi2198.csv"
+# one lap: 60 s, 54 m, lifts at A and B
+run cycle vdi2198 --duration-s 60 -o lap.csv
+exit_is 0
+run lap.csv "$FIX/simple.ini" --format json --set hydraulics.lift_area_cm2=24.63 --set hydraulics.pump_displacement_cc=31.5
+exit_is 0
+json_is duration_s 60 1e-12
+json_is distance_km 0.054 1e-6
+[ "$(grep -c ',R,' lap.csv)" -gt 0 ] || fail "no reverse rows"
+[ "$(awk -F, '!/^#/ && $4 > 0' lap.csv | wc -l)" -gt 0 ] || fail "no lift rows"
+# the whole hour: 60 laps of 54 m
+run "$ROOT/cycles/vdi2198.csv" "$FIX/simple.ini" --format json --set hydraulics.lift_area_cm2=24.63 --set hydraulics.pump_displacement_cc=31.5
+json_is distance_km 3.24 1e-6
+json_is duration_s 3600 1e-12
+# a lap that cannot fit in 60 s
+run cycle vdi2198 --fwd-kmh 1 -o x.csv
+exit_is 3
+stderr_has "one lap needs"
+no_file x.csv
+run cycle vdi2198 --fwd-kmh abc
+exit_is 2
+stderr_has "--fwd-kmh 'abc' is not a decimal number"
+run cycle vdi2198 --dt-s 0.7
+exit_is 3
+stderr_has "not a whole number of 0.7 s steps"
+run cycle other
+exit_is 2

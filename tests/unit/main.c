@@ -1,0 +1,36 @@
+/* main.c -- runs every unit test listed in tests.def. */
+#include <stdio.h>
+
+#include "check.h"
+
+int check_failures;
+
+#define T(name) void test_##name(void);
+#include "tests.def"
+#undef T
+
+int main(void)
+{
+    static const struct {
+        const char *name;
+        void (*fn)(void);
+    } tests[] = {
+#define T(name) {#name, test_##name},
+#include "tests.def"
+#undef T
+    };
+    size_t i, passed = 0, failed = 0;
+    for (i = 0; i < sizeof tests / sizeof tests[0]; i++) {
+        check_failures = 0;
+        tests[i].fn();
+        if (check_failures) {
+            failed++;
+            printf("FAIL unit/%s (%d checks)\n", tests[i].name, check_failures);
+        } else {
+            passed++;
+            printf("ok   unit/%s\n", tests[i].name);
+        }
+    }
+    printf("%zu passed, %zu failed\n", passed, failed);
+    return failed ? 1 : 0;
+}

@@ -1,0 +1,173 @@
+/* test_readers.c -- line, CSV and INI readers. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "csv.h"
+#include "ini.h"
+
+static int open_csv(csv_reader *r, const char *text, fcsim_error *err)
+{
+    return csv_open_buffer(r, text, strlen(text), "t.csv", err) == FCSIM_OK;
+}
+
+TEST(csv_fields_quotes_comments_crlf_bom)
+{
+    csv_reader r;
+    fcsim_error err;
+    const char *text = "\xEF\xBB\xBF" "a, b ,\"c,d\"\r\n"
+                       "# comment\r\n"
+                       "\r\n"
+                       "   \n"
+                       "1,\" two \",\"say \"\"hi\"\"\"\n"
+                       "x,,z";
+    CHECK(open_csv(&r, text, &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(r.nfields == 3);
+    CHECK_STR(r.field[0].s, "a");
+    CHECK_STR(r.field[1].s, "b");
+    CHECK_STR(r.field[2].s, "c,d");
+    CHECK(r.line == 1 && r.field[1].col == 4);
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(r.line == 5);
+    CHECK_STR(r.field[1].s, " two ");
+    CHECK_STR(r.field[2].s, "say \"hi\"");
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(r.nfields == 3 && r.field[1].len == 0);
+    CHECK_STR(r.field[2].s, "z");
+    CHECK(csv_next(&r, &err) == 0);
+    csv_close(&r);
+}
+
+TEST(csv_errors_have_line_and_column)
+{
+    csv_reader r;
+    fcsim_error err;
+    CHECK(open_csv(&r, "a,b\n1,\"open\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_next(&r, &err) == -1);
+    CHECK(err.line == 2 && err.col == 3);
+    CHECK_HAS(err.text, "t.csv:2:3: unterminated quoted field");
+    csv_close(&r);
+
+    CHECK(open_csv(&r, "a,b\n1,\"x\"y\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_next(&r, &err) == -1);
+    CHECK_HAS(err.text, "t.csv:2:6: unexpected text after a closing quote");
+    csv_close(&r);
+
+    {
+        static const char nul[] = "a,b\n1,2\0\n";
+        CHECK(csv_open_buffer(&r, nul, sizeof nul - 1, "t.csv", &err) ==
+              FCSIM_OK);
+        CHECK(csv_next(&r, &err) == 1);
+        CHECK(csv_next(&r, &err) == -1);
+        CHECK_HAS(err.text, "t.csv:2:4: NUL byte");
+        csv_close(&r);
+    }
+}
+
+TEST(csv_header_mapping)
+{
+    static const char *const names[] = {"time_s", "speed_kmh", "gear"};
+    static const int required[] = {1, 1, 0};
+    csv_reader r;
+    fcsim_error err;
+    int idx[3];
+    CHECK(open_csv(&r, "speed_kmh,_note,time_s\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_map_header(&r, names, required, 3, idx, "cycle", &err) == 0);
+    CHECK(idx[0] == 2 && idx[1] == 0 && idx[2] == -1);
+    csv_close(&r);
+
+    CHECK(open_csv(&r, "time_s,sped_kmh\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_map_header(&r, names, required, 3, idx, "cycle", &err) < 0);
+    CHECK_HAS(err.text, "t.csv:1:8: unknown column 'sped_kmh'");
+    CHECK_HAS(err.text, "did you mean 'speed_kmh'?");
+    csv_close(&r);
+
+    CHECK(open_csv(&r, "time_s,speed_kmh,time_s\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_map_header(&r, names, required, 3, idx, "cycle", &err) < 0);
+    CHECK_HAS(err.text, "t.csv:1:18: duplicate column 'time_s'");
+    csv_close(&r);
+
+    CHECK(open_csv(&r, "time_s\n", &err));
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_map_header(&r, names, required, 3, idx, "cycle", &err) < 0);
+    CHECK_HAS(err.text, "no 'speed_kmh' column");
+    csv_close(&r);
+}
+
+TEST(csv_long_line_is_an_error_not_truncation)
+{
+    size_t n = (size_t)FCSIM_MAX_LINE + 10, i;
+    char *text = malloc(n + 8);
+    csv_reader r;
+    fcsim_error err;
+    memcpy(text, "a\n", 2);
+    for (i = 2; i < n; i++)
+        text[i] = '1';
+    text[n] = '\n';
+    CHECK(csv_open_buffer(&r, text, n + 1, "t.csv", &err) == FCSIM_OK);
+    CHECK(csv_next(&r, &err) == 1);
+    CHECK(csv_next(&r, &err) == -1);
+    CHECK_HAS(err.text, "t.csv:2: line is longer than 65536 bytes");
+    csv_close(&r);
+    free(text);
+}
+
+typedef struct seen {
+    char log[1024];
+} seen;
+
+static int record(void *user, const ini_item *it, fcsim_error *err)
+{
+    seen *s = user;
+    size_t n = strlen(s->log);
+    (void)err;
+    if (it->key)
+        snprintf(s->log + n, sizeof s->log - n, "%s.%s=%s@%ld:%ld;",
+                 it->section, it->key, it->value, it->line, it->value_col);
+    else
+        snprintf(s->log + n, sizeof s->log - n, "[%s]@%ld;", it->section,
+                 it->line);
+    return 0;
+}
+
+TEST(ini_sections_pairs_comments)
+{
+    seen s = {""};
+    fcsim_error err;
+    const char *text = "; comment\n"
+                       "top = 1\n"
+                       "[ one ]   ; trailing\n"
+                       "  a = 1.5   ; inline\n"
+                       "b=x#y\n"
+                       "c = \"q ; r\"  # after\n"
+                       "# hash comment\n"
+                       "[two]\n"
+                       "d =\n";
+    CHECK(ini_parse_string(text, "v.ini", record, &s, &err) == 0);
+    CHECK_STR(s.log, ".top=1@2:7;[one]@3;one.a=1.5@4:7;one.b=x#y@5:3;"
+                     "one.c=q ; r@6:6;[two]@8;two.d=@9:4;");
+}
+
+TEST(ini_syntax_errors)
+{
+    seen s = {""};
+    fcsim_error err;
+    CHECK(ini_parse_string("[a\n", "v.ini", record, &s, &err) < 0);
+    CHECK_HAS(err.text, "v.ini:1:1: section header without ']'");
+    CHECK(ini_parse_string("[a]\nno equals\n", "v.ini", record, &s, &err) <
+          0);
+    CHECK_HAS(err.text, "v.ini:2:1: expected 'key = value'");
+    CHECK(ini_parse_string("[a]\n = 3\n", "v.ini", record, &s, &err) < 0);
+    CHECK_HAS(err.text, "v.ini:2:2: missing key");
+    CHECK(ini_parse_string("[a] x\n", "v.ini", record, &s, &err) < 0);
+    CHECK_HAS(err.text, "v.ini:1:5: text after the section header");
+    CHECK(ini_parse_string("[a]\nk = \"open\n", "v.ini", record, &s, &err) <
+          0);
+    CHECK_HAS(err.text, "v.ini:2:5: unterminated quoted value");
+}

@@ -1,0 +1,331 @@
+/* test_run.c -- whole runs: hand-worked operating points, infeasibility,
+ * the energy audit on every fixture, streaming = in-memory. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "fcsim.h"
+
+#define PI 3.14159265358979323846
+#define FIX "tests/fixtures/"
+
+typedef struct capture {
+    fcsim_step last;
+    unsigned long n;
+    unsigned flags_or;
+    int finite;
+    int stop_after;
+} capture;
+
+static int grab(void *user, const fcsim_step *s)
+{
+    capture *c = user;
+    const double *d[] = {&s->speed_kmh, &s->accel_mps2, &s->wheel_force_n,
+                         &s->turbine_rpm, &s->turbine_torque_nm,
+                         &s->speed_ratio, &s->engine_rpm, &s->pump_torque_nm,
+                         &s->hydraulic_kw, &s->aux_kw, &s->engine_torque_nm,
+                         &s->fuel_g_per_h, &s->fuel_g, &s->distance_m};
+    size_t i;
+    c->last = *s;
+    c->n++;
+    c->flags_or |= s->flags;
+    for (i = 0; i < sizeof d / sizeof d[0]; i++)
+        if (!isfinite(*d[i]))
+            c->finite = 0;
+    return c->stop_after && c->n >= (unsigned long)c->stop_after;
+}
+
+/* Run `cycle_text` on the ini with overrides; 0 on success. */
+static int run_text(const char *ini, const char *const *sets,
+                    const char *cycle_text, capture *cap, fcsim_summary *s,
+                    fcsim_error *err)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    int rc = -1;
+    memset(cap, 0, sizeof *cap);
+    cap->finite = 1;
+    if (fcsim_vehicle_load(ini, &v, err) != FCSIM_OK)
+        return -1;
+    for (; sets && *sets; sets++)
+        if (fcsim_vehicle_set(v, *sets, NULL, err) != FCSIM_OK)
+            goto done;
+    if (fcsim_cycle_load_buffer(cycle_text, strlen(cycle_text), "c.csv", &c,
+                                err) != FCSIM_OK)
+        goto done;
+    rc = fcsim_run(v, c, grab, cap, s, err) == FCSIM_OK ? 0 : -1;
+done:
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+    return rc;
+}
+
+/* engine_work = traction + creep + driveline + converter + hydraulic +
+ * auxiliaries + inertia, and traction + unmet - brake = rolling + aero +
+ * grade + towing + kinetic, each to 1e-9 of the sum of |terms|. */
+static void check_audit(const fcsim_summary *s)
+{
+    const fcsim_energy *e = &s->energy_kj;
+    double eng[] = {e->wheel_traction, e->creep_brake,  e->driveline_loss,
+                    e->converter_loss, e->hydraulic,    e->auxiliaries,
+                    e->engine_inertia};
+    double whl[] = {e->rolling, e->aero, e->grade, e->towing, e->kinetic};
+    double sum = 0, scale = fabs(e->engine_work);
+    size_t i;
+    for (i = 0; i < 7; i++) {
+        sum += eng[i];
+        scale += fabs(eng[i]);
+    }
+    CHECK(fabs(e->engine_work - sum) <= 1e-9 * scale);
+    sum = 0;
+    scale = fabs(e->wheel_traction) + fabs(e->unmet_traction) + fabs(e->brake);
+    for (i = 0; i < 5; i++) {
+        sum += whl[i];
+        scale += fabs(whl[i]);
+    }
+    CHECK(fabs(e->wheel_traction + e->unmet_traction - e->brake - sum) <=
+          1e-9 * scale);
+}
+
+/* simple.ini at constant 18.8496 km/h: n_t = 1000 rpm; towing 2400 N ->
+ * T_w = 1200 Nm, T_t = 120 Nm, so g(nu) = 120: nu = 0.5, mu = 1.5,
+ * n_p = 2000 rpm, T_p = 80 Nm; fuel = 200 + 0.2*2000 + 20*80 = 2200 g/h. */
+TEST(run_constant_speed_by_hand)
+{
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    fcsim_cycle *c = NULL;
+    fcsim_vehicle *v = NULL;
+    CHECK(fcsim_vehicle_load(FIX "simple.ini", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_cycle_load(FIX "const1000.csv", &c, &err) == FCSIM_OK);
+    memset(&cap, 0, sizeof cap);
+    CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_OK);
+    CHECK(cap.n == 10 && s.intervals == 10);
+    CHECK(cap.last.mode == FCSIM_MODE_DRIVE && cap.last.gear == 'F');
+    CHECK_REL(cap.last.wheel_force_n, 2400, 1e-14);
+    CHECK_REL(cap.last.turbine_rpm, 1000, 1e-14);
+    CHECK_REL(cap.last.turbine_torque_nm, 120, 1e-14);
+    CHECK_REL(cap.last.speed_ratio, 0.5, 1e-12);
+    CHECK_REL(cap.last.engine_rpm, 2000, 1e-12);
+    CHECK_REL(cap.last.pump_torque_nm, 80, 1e-12);
+    CHECK_REL(cap.last.engine_torque_nm, 80, 1e-12);
+    CHECK_REL(cap.last.fuel_g_per_h, 2200, 1e-12);
+    CHECK_REL(s.fuel_g, 2200.0 * 10 / 3600, 1e-12);
+    CHECK_REL(s.fuel_l, 2200.0 * 10 / 3600 / 836, 1e-12);
+    CHECK_REL(s.distance_km, 10 * 1000 * 2 * PI / 60 * 0.5 / 10 / 1000, 1e-12);
+    /* engine 80 Nm * 2000 rpm for 10 s; wheels 2400 N * 5.236 m/s * 10 s */
+    CHECK_REL(s.energy_kj.engine_work, 80 * 2000 * 2 * PI / 60 * 10 / 1000,
+              1e-12);
+    CHECK_REL(s.energy_kj.wheel_traction, 2400 * 5.2359877559829887 * 10 / 1e3,
+              1e-12);
+    CHECK_REL(s.energy_kj.converter_loss, 0.25 * s.energy_kj.engine_work,
+              1e-12); /* efficiency mu*nu = 0.75 */
+    CHECK_REL(s.energy_kj.fuel, s.fuel_g * 42.8, 1e-15);
+    CHECK_REL(s.mean_engine_kw, 80 * 2000 * 2 * PI / 60 / 1000, 1e-12);
+    check_audit(&s);
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+}
+
+/* 0.8 driveline efficiency: T_t = 1200/(10*0.8) = 150 Nm; driveline loss
+ * = 20 % of the turbine energy. */
+TEST(run_driveline_loss_by_hand)
+{
+    static const char *const sets[] = {"driveline.gearbox_efficiency=0.8",
+                                       NULL};
+    static const char cyc[] = "time_s,speed_kmh\n0,18.849555921538759\n"
+                              "2,18.849555921538759\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", sets, cyc, &cap, &s, &err) == 0);
+    CHECK_REL(cap.last.turbine_torque_nm, 150, 1e-13);
+    CHECK_REL(s.energy_kj.driveline_loss,
+              0.2 * 150 * 1000 * 2 * PI / 60 * 2 / 1000, 1e-12);
+    check_audit(&s);
+}
+
+/* Creep: n_t = 200 rpm (3.7699 km/h), towing 100 N -> T_t = 5 Nm, whose
+ * own solution needs only ~410 rpm; the engine stays at idle 800:
+ * nu' = 0.25, mp = 30, mu = 1.75: T_p = 19.2 Nm, T_t' = 33.6 Nm;
+ * surplus (33.6 - 5) Nm at 20.944 rad/s goes to the brakes. */
+TEST(run_creep_by_hand)
+{
+    static const char *const sets[] = {"vehicle.towing_force_n=100", NULL};
+    static const char cyc[] = "time_s,speed_kmh\n0,3.7699111843077517\n"
+                              "1,3.7699111843077517\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    double wt = 200 * 2 * PI / 60, we = 800 * 2 * PI / 60;
+    CHECK(run_text(FIX "simple.ini", sets, cyc, &cap, &s, &err) == 0);
+    CHECK(cap.last.mode == FCSIM_MODE_CREEP);
+    CHECK_REL(cap.last.engine_rpm, 800, 1e-15);
+    CHECK_REL(cap.last.speed_ratio, 0.25, 1e-13);
+    CHECK_REL(cap.last.pump_torque_nm, 19.2, 1e-13);
+    CHECK_REL(cap.last.turbine_torque_nm, 33.6, 1e-13);
+    CHECK_REL(s.energy_kj.creep_brake, (33.6 - 5) * wt / 1000, 1e-12);
+    CHECK_REL(s.energy_kj.converter_loss, (19.2 * we - 33.6 * wt) / 1000,
+              1e-12);
+    /* 800 rpm is below the map's 1000 rpm row: clamped there */
+    CHECK_REL(cap.last.fuel_g_per_h, 200 + 0.2 * 1000 + 20 * 19.2, 1e-13);
+    check_audit(&s);
+}
+
+/* Standstill in gear: stalled converter at idle, T_p = 40*0.64 = 25.6 Nm,
+ * all of it converter loss.  In N: no converter load at all. */
+TEST(run_stall_and_neutral_standstill)
+{
+    static const char fwd[] = "time_s,speed_kmh,gear\n0,0,F\n1,0,F\n";
+    static const char neu[] = "time_s,speed_kmh,gear\n0,0,N\n1,0,N\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", NULL, fwd, &cap, &s, &err) == 0);
+    CHECK(cap.last.mode == FCSIM_MODE_STALL);
+    CHECK_REL(cap.last.pump_torque_nm, 25.6, 1e-13);
+    CHECK_REL(s.energy_kj.converter_loss, 25.6 * 800 * 2 * PI / 60 / 1000,
+              1e-12);
+    CHECK(s.distance_km == 0 && isnan(s.fuel_l_per_100km));
+    check_audit(&s);
+    CHECK(run_text(FIX "simple.ini", NULL, neu, &cap, &s, &err) == 0);
+    CHECK(cap.last.mode == FCSIM_MODE_STOP && cap.last.pump_torque_nm == 0);
+    CHECK_REL(cap.last.fuel_g_per_h, 400, 1e-13); /* 0 Nm, clamped 1000 rpm */
+}
+
+/* Lift 0.25 m/s of 1000 kg (g = 10) on 50 cm^2 with a 50 cc pump:
+ * p = 20 bar, Q = 75 L/min -> 1500 rpm, P = 2.5 kW = m g v, T = 15.915 Nm,
+ * fuel = 200 + 300 + 20*15.9155 g/h. */
+TEST(run_lift_by_hand)
+{
+    static const char *const sets[] = {
+        "hydraulics.pump_displacement_cc=50", "hydraulics.lifted_mass_kg=1000",
+        "hydraulics.lift_area_cm2=50", NULL};
+    static const char cyc[] = "time_s,speed_kmh,lift_mps\n0,0,0\n2,0,0.25\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    double t = 2500 / (1500 * 2 * PI / 60);
+    CHECK(run_text(FIX "simple.ini", sets, cyc, &cap, &s, &err) == 0);
+    CHECK_REL(cap.last.engine_rpm, 1500, 1e-13);
+    CHECK_REL(cap.last.hydraulic_kw, 2.5, 1e-13);
+    CHECK_REL(cap.last.engine_torque_nm, t, 1e-13);
+    CHECK_REL(cap.last.fuel_g_per_h, 200 + 0.2 * 1500 + 20 * t, 1e-13);
+    CHECK_REL(s.energy_kj.hydraulic, 5, 1e-13);
+    check_audit(&s);
+}
+
+TEST(run_lift_needs_area)
+{
+    static const char cyc[] = "time_s,speed_kmh,lift_mps\n0,0,0\n2,0,0.25\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", NULL, cyc, &cap, &s, &err) < 0);
+    CHECK_HAS(err.text, "c.csv:3:5: lift_mps > 0 needs [hydraulics] "
+                        "lift_area_cm2");
+}
+
+TEST(run_infeasible_intervals_are_counted)
+{
+    static const char *const heavy[] = {"vehicle.towing_force_n=20000", NULL};
+    static const char *const fast[] = {"engine.max_rpm=2500",
+                                       "vehicle.towing_force_n=6000", NULL};
+    static const char cyc[] = "time_s,speed_kmh,gear\n0,18.849555921538759,F\n"
+                              "1,18.849555921538759,F\n"
+                              "2,18.849555921538759,N\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", heavy, cyc, &cap, &s, &err) == 0);
+    CHECK(s.overload_steps == 1 && s.neutral_traction_steps == 1);
+    CHECK(s.infeasible_steps == 2 && s.first_infeasible_s == 1);
+    CHECK(cap.last.flags == FCSIM_FLAG_NEUTRAL);
+    CHECK(s.energy_kj.unmet_traction > 0);
+    check_audit(&s);
+    CHECK(run_text(FIX "simple.ini", fast, cyc, &cap, &s, &err) == 0);
+    CHECK(s.overspeed_steps == 1);
+}
+
+TEST(run_braking_and_overrun)
+{
+    static const char *const sets[] = {"vehicle.towing_force_n=0", NULL};
+    static const char cyc[] = "time_s,speed_kmh,gear\n0,18.849555921538759,F\n"
+                              "5,0,F\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", sets, cyc, &cap, &s, &err) == 0);
+    /* 9.42 -> 0 km/h mean over the interval: n_t = 500 rpm against the
+     * pump held at idle 800: nu' = 0.625, mp = 15, mu = 1.375 */
+    CHECK(cap.last.mode == FCSIM_MODE_BRAKE);
+    CHECK_REL(cap.last.speed_ratio, 0.625, 1e-12);
+    CHECK_REL(cap.last.pump_torque_nm, 15 * 0.64, 1e-12);
+    /* kinetic energy 0.5*1000*5.236^2 = 13.708 kJ all to the brakes */
+    CHECK_REL(s.energy_kj.brake, 0.5 * 1000 * 5.2359877559829887 *
+                                     5.2359877559829887 / 1000, 1e-12);
+    CHECK_REL(s.energy_kj.creep_brake,
+              1.375 * 9.6 * 500 * 2 * PI / 60 * 5 / 1000, 1e-12);
+    check_audit(&s);
+}
+
+TEST(run_callback_can_stop)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    fcsim_summary s;
+    fcsim_error err;
+    capture cap;
+    memset(&cap, 0, sizeof cap);
+    cap.stop_after = 3;
+    CHECK(fcsim_vehicle_load(FIX "simple.ini", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_cycle_load(FIX "const1000.csv", &c, &err) == FCSIM_OK);
+    CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_ESTOPPED);
+    CHECK(cap.n == 3);
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+}
+
+/* Every (cycle, vehicle) pair the tests use: the audit closes, nothing is
+ * NaN or infinite, and streaming gives the same bits as a loaded cycle. */
+TEST(run_audit_closes_on_every_fixture)
+{
+    static const char *const pairs[][2] = {
+        {FIX "const1000.csv", FIX "simple.ini"},
+        {"cycles/vdi2198.csv", "data/tmsn-alf-3500/vehicle.ini"},
+        {"cycles/vdi2198.csv", FIX "simple.ini"},
+        {FIX "mixed.csv", "data/tmsn-alf-3500/vehicle.ini"},
+        {FIX "mixed.csv", FIX "simple.ini"},
+        {FIX "hyd.csv", "data/tmsn-alf-3500/vehicle.ini"},
+    };
+    size_t i;
+    for (i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+        fcsim_vehicle *v = NULL;
+        fcsim_cycle *c = NULL;
+        fcsim_summary a, b;
+        fcsim_error err;
+        capture cap;
+        memset(&cap, 0, sizeof cap);
+        cap.finite = 1;
+        CHECK(fcsim_vehicle_load(pairs[i][1], &v, &err) == FCSIM_OK);
+        if (!v) {
+            fprintf(stderr, "%s\n", err.text);
+            continue;
+        }
+        CHECK(fcsim_vehicle_set(v, "hydraulics.lift_area_cm2=24.63", NULL,
+                                &err) == FCSIM_OK);
+        CHECK(fcsim_vehicle_set(v, "hydraulics.pump_displacement_cc=31.5",
+                                NULL, &err) == FCSIM_OK);
+        CHECK(fcsim_cycle_load(pairs[i][0], &c, &err) == FCSIM_OK);
+        CHECK(fcsim_run(v, c, grab, &cap, &a, &err) == FCSIM_OK);
+        CHECK(fcsim_run_file(v, pairs[i][0], NULL, NULL, &b, &err) ==
+              FCSIM_OK);
+        CHECK(memcmp(&a, &b, sizeof a) == 0);
+        CHECK(cap.finite);
+        check_audit(&a);
+        fcsim_cycle_free(c);
+        fcsim_vehicle_free(v);
+    }
+}

@@ -1,0 +1,74 @@
+/* test_table.c -- cached lookup against binary search; interpolation. */
+#include "check.h"
+#include "table.h"
+
+static unsigned long lcg(unsigned long *s)
+{
+    *s = *s * 6364136223846793005UL + 1442695040888963407UL;
+    return *s >> 33;
+}
+
+TEST(table_find_equals_binary_search)
+{
+    double x[50];
+    size_t i, n = 50, cache = 7;
+    unsigned long seed = 1;
+    double t = -3;
+    x[0] = 0;
+    for (i = 1; i < n; i++)
+        x[i] = x[i - 1] + 0.1 + (double)(lcg(&seed) % 100) / 50;
+    /* a slowly moving query (the per-step pattern) and random jumps */
+    for (i = 0; i < 100000; i++) {
+        double v = (i % 3 == 0) ? t += 0.013
+                                : -5 + (double)(lcg(&seed) % 100000) / 800;
+        if (t > x[n - 1] + 3)
+            t = -3;
+        CHECK(table_find(x, n, v, &cache) == table_bsearch(x, n, v));
+    }
+    /* edges and exact nodes */
+    for (i = 0; i < n; i++)
+        CHECK(table_find(x, n, x[i], &cache) == table_bsearch(x, n, x[i]));
+    CHECK(table_bsearch(x, n, -1) == 0);
+    CHECK(table_bsearch(x, n, x[n - 1]) == n - 2);
+    CHECK(table_bsearch(x, n, 1e9) == n - 2);
+    cache = 1000; /* any cache value is accepted */
+    CHECK(table_find(x, n, x[3], &cache) == 3);
+}
+
+TEST(curve_interpolates_and_clamps)
+{
+    double x[] = {0, 1, 3}, y[] = {10, 20, 0};
+    curve c = {3, x, y};
+    size_t k = 0;
+    CHECK_REL(curve_eval(&c, 0.5, &k), 15, 1e-15);
+    CHECK_REL(curve_eval(&c, 2, &k), 10, 1e-15);
+    CHECK(curve_eval(&c, 3, &k) == 0);
+    CHECK(curve_eval(&c, -1, &k) == 10);
+    CHECK(curve_eval(&c, 9, &k) == 0);
+    CHECK(curve_eval(&c, 1, &k) == 20);
+}
+
+TEST(grid_reproduces_nodes_and_bilinear_midpoints)
+{
+    double x[] = {1000, 2000, 4000}, y[] = {0, 50, 100};
+    double z[9];
+    grid g = {3, 3, x, y, z};
+    size_t i, j, cx = 0, cy = 0;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            z[i * 3 + j] = 100 + 0.5 * x[i] + 7 * y[j] + 0.01 * x[i] * y[j];
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            CHECK(grid_eval(&g, x[i], y[j], &cx, &cy) == z[i * 3 + j]);
+    /* a bilinear function is reproduced exactly inside every cell */
+    CHECK_REL(grid_eval(&g, 1500, 25, &cx, &cy),
+              100 + 750 + 175 + 0.01 * 1500 * 25, 1e-14);
+    CHECK_REL(grid_eval(&g, 3000, 75, &cx, &cy),
+              100 + 1500 + 525 + 0.01 * 3000 * 75, 1e-14);
+    /* cell midpoint = mean of the four corners */
+    CHECK_REL(grid_eval(&g, 3000, 75, &cx, &cy),
+              (z[4] + z[5] + z[7] + z[8]) / 4, 1e-14);
+    /* clamped outside */
+    CHECK(grid_eval(&g, 500, -10, &cx, &cy) == z[0]);
+    CHECK(grid_eval(&g, 9000, 500, &cx, &cy) == z[8]);
+}

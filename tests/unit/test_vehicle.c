@@ -1,0 +1,163 @@
+/* test_vehicle.c -- vehicle.ini schema, overrides, includes, checks. */
+#include <math.h>
+#include <string.h>
+
+#include "check.h"
+#include "fcsim.h"
+
+static const char conv[] = "speed_ratio,torque_ratio,mp1000_nm\n0,2,40\n1,1,0\n";
+static const char fl[] = "speed_rpm,torque_nm\n500,300\n3000,300\n";
+static const char fm[] = "speed_rpm,torque_nm,fuel_g_per_h\n1000,0,400\n"
+                         "1000,200,4400\n3000,0,800\n3000,200,4800\n";
+static const char base_ini[] = "[vehicle]\nmass_kg = 1000\nrolling_coeff = 0.01\n"
+                               "wheel_radius_m = 0.5\n[driveline]\n"
+                               "gear_ratio_forward = 10\n[converter]\n"
+                               "table = t/conv.csv\n[engine]\n"
+                               "full_load = t/fl.csv\nfuel_map = t/fm.csv\n"
+                               "idle_rpm = 800\nrated_rpm = 2500\n";
+
+/* Load `ini` as d/v.ini next to the base and tables in d/ and d/t/. */
+static fcsim_status load(const char *ini, fcsim_vehicle **v, fcsim_error *err)
+{
+    fcsim_memfile files[] = {{"d/v.ini", ini, strlen(ini)},
+                             {"d/base.ini", base_ini, sizeof base_ini - 1},
+                             {"d/t/conv.csv", conv, sizeof conv - 1},
+                             {"d/t/fl.csv", fl, sizeof fl - 1},
+                             {"d/t/fm.csv", fm, sizeof fm - 1}};
+    static fcsim_memfile keep[5];
+    static fcsim_memfs fs = {keep, 5};
+    memcpy(keep, files, sizeof files);
+    return fcsim_vehicle_load_memfs("d/v.ini", &fs, v, err);
+}
+
+TEST(vehicle_loads_defaults_and_values)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    double x = 0;
+    CHECK(load(base_ini, &v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_check(v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_get(v, "vehicle.mass_kg", &x, &err) == FCSIM_OK &&
+          x == 1000);
+    CHECK(fcsim_vehicle_get(v, "fuel.density_kg_per_l", &x, &err) ==
+              FCSIM_OK &&
+          x == 0.836);
+    CHECK(fcsim_vehicle_get(v, "engine.max_rpm", &x, &err) == FCSIM_OK &&
+          isnan(x));
+    CHECK(fcsim_vehicle_get(v, "engine.fuel_map", &x, &err) == FCSIM_EINPUT);
+    CHECK_STR(fcsim_vehicle_file(v, 0), "d/v.ini");
+    CHECK_STR(fcsim_vehicle_file(v, 1), "d/t/conv.csv");
+    CHECK(fcsim_vehicle_file(v, 4) == NULL);
+    fcsim_vehicle_free(v);
+}
+
+TEST(vehicle_unknown_names_suggest_the_nearest)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    CHECK(load("[vehicle]\nmass_kgs = 3\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:2:1: unknown key 'mass_kgs' in [vehicle]; "
+                        "did you mean 'mass_kg'?");
+    CHECK(v == NULL);
+    CHECK(load("[engin]\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:1:2: unknown section [engin]; did you mean "
+                        "[engine]?");
+    CHECK(load("[vehicle]\nidle_rpm = 800\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "unknown key 'idle_rpm' in [vehicle]; it belongs in "
+                        "[engine]");
+    CHECK(load("mass_kg = 3\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:1:1: key 'mass_kg' is outside any section");
+}
+
+TEST(vehicle_values_are_validated_with_location)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    CHECK(load("[vehicle]\nmass_kg = -5\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:2:11: [vehicle] mass_kg = -5 is out of range");
+    CHECK(load("[driveline]\naxle_efficiency = 1.2\n", &v, &err) ==
+          FCSIM_EINPUT);
+    CHECK_HAS(err.text, "must be (0, 1]");
+    CHECK(load("[vehicle]\nmass_kg = 12 kg\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:2:11: [vehicle] mass_kg: '12 kg' is not a "
+                        "decimal number");
+    CHECK(load("[vehicle]\nmass_kg = 1\nmass_kg = 2\n", &v, &err) ==
+          FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:3:1: duplicate key 'mass_kg' in [vehicle] "
+                        "(first set on line 2)");
+    CHECK(load("[converter]\ntable = missing.csv\n", &v, &err) ==
+          FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:2:9: [converter] table: 'missing.csv' "
+                        "(d/missing.csv): cannot open converter table file");
+}
+
+TEST(vehicle_include_overlay)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    double x = 0;
+    CHECK(load("include = base.ini\n[vehicle]\nmass_kg = 2000\n", &v, &err) ==
+          FCSIM_OK);
+    CHECK(fcsim_vehicle_get(v, "vehicle.mass_kg", &x, &err) == FCSIM_OK &&
+          x == 2000);
+    CHECK(fcsim_vehicle_get(v, "vehicle.wheel_radius_m", &x, &err) ==
+              FCSIM_OK &&
+          x == 0.5);
+    CHECK(fcsim_vehicle_check(v, &err) == FCSIM_OK);
+    fcsim_vehicle_free(v);
+    CHECK(load("[vehicle]\ninclude = base.ini\n", &v, &err) == FCSIM_EINPUT);
+    CHECK(load("[vehicle]\nmass_kg = 1\ninclude = base.ini\n", &v, &err) ==
+          FCSIM_EINPUT);
+    CHECK(load("include = v.ini\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "nest deeper than 8");
+    CHECK(load("include = nope.ini\n", &v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini:1:11: include 'd/nope.ini'");
+}
+
+TEST(vehicle_set_and_relations)
+{
+    fcsim_vehicle *v = NULL, *c;
+    fcsim_error err;
+    double x = 0;
+    CHECK(load(base_ini, &v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_set(v, "engine.idle_rpm=2600", "--set", &err) ==
+          FCSIM_OK);
+    CHECK(fcsim_vehicle_check(v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "--set engine.idle_rpm=2600: idle_rpm (2600) must be "
+                        "below rated_rpm (2500)");
+    CHECK(fcsim_vehicle_set(v, "engine.idle_rpm=abc", "--set", &err) ==
+          FCSIM_EINPUT);
+    CHECK_HAS(err.text, "--set engine.idle_rpm=abc: [engine] idle_rpm: 'abc' "
+                        "is not a decimal number");
+    CHECK(fcsim_vehicle_get(v, "engine.idle_rpm", &x, &err) == FCSIM_OK &&
+          x == 2600); /* unchanged by the failed set */
+    CHECK(fcsim_vehicle_set(v, "engin.idle_rpm=1", NULL, &err) ==
+          FCSIM_EINPUT);
+    CHECK_HAS(err.text, "did you mean 'engine'?");
+    CHECK(fcsim_vehicle_set(v, "engine.idle=1", NULL, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "did you mean 'engine.idle_rpm'?");
+    c = fcsim_vehicle_clone(v);
+    CHECK(c != NULL);
+    CHECK(fcsim_vehicle_set(c, "engine.idle_rpm=700", NULL, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_check(c, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_check(v, &err) == FCSIM_EINPUT); /* copy is separate */
+    fcsim_vehicle_free(v);
+    CHECK(fcsim_vehicle_check(c, &err) == FCSIM_OK); /* tables shared, alive */
+    /* an empty value restores a default */
+    CHECK(fcsim_vehicle_set(c, "fuel.density_kg_per_l=", NULL, &err) ==
+          FCSIM_OK);
+    CHECK(fcsim_vehicle_get(c, "fuel.density_kg_per_l", &x, &err) ==
+              FCSIM_OK &&
+          x == 0.836);
+    fcsim_vehicle_free(c);
+}
+
+TEST(vehicle_missing_required_key)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    CHECK(load("[vehicle]\nmass_kg = 1000\n", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_check(v, &err) == FCSIM_EINPUT);
+    CHECK_HAS(err.text, "d/v.ini: missing [vehicle] rolling_coeff");
+    fcsim_vehicle_free(v);
+}
