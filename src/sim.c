@@ -41,6 +41,7 @@ typedef struct model {
     grid fuel;          /* g/h over rpm x Nm */
     int fuel_owned;     /* fuel arrays belong to the model */
     double idle_rpm, max_rpm, inertia;
+    double rise, fall;  /* floor rate limits, rpm/s (HUGE_VAL: none) */
     double density, lhv;
     const fcsim_vehicle *vehicle;
 } model;
@@ -98,6 +99,12 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
     m->max_rpm = isnan(p->engine_max_rpm) ? p->engine_rated_rpm
                                           : p->engine_max_rpm;
     m->inertia = p->engine_inertia_kgm2;
+    m->rise = isnan(p->engine_speed_rise_rpm_per_s)
+                  ? HUGE_VAL
+                  : p->engine_speed_rise_rpm_per_s;
+    m->fall = isnan(p->engine_speed_fall_rpm_per_s)
+                  ? HUGE_VAL
+                  : p->engine_speed_fall_rpm_per_s;
     m->density = p->fuel_density_kg_per_l;
     m->lhv = p->fuel_lhv_mj_per_kg;
     if (p->engine_fuel_map->u.fm.is_bsfc) {
@@ -127,7 +134,7 @@ typedef struct run {
     const char *source;     /* cycle name for messages */
     int has_hyd;            /* the cycle has a hyd_kw column */
     size_t c_tc, c_held, c_fl, c_fx, c_fy; /* lookup caches */
-    double w_prev;          /* engine speed of the last interval, rad/s */
+    double n_prev, w_prev;  /* engine speed of the last interval */
     double dist, fuel_g;
     double e[E_N];
     unsigned long intervals, n_over, n_speed, n_neutral, n_lift, n_bad;
@@ -175,33 +182,51 @@ static void step_roadload(const model *m, const cycle_row *a,
     roadload_eval(&m->road, a->v, b->v, iv->dt, b->cos_a, b->sin_a, &iv->rl);
 }
 
-/* Engine speed floor: idle, or what lifting needs; -1 if the vehicle
- * lacks the data to lift. */
+/* The floor moves from the last engine speed by at most the rate limits;
+ * a lift whose flow the limited floor cannot supply is lift-limited. */
+static void limit_floor_rate(const run *r, double need, interval *iv)
+{
+    const model *m = r->m;
+    double up = r->n_prev + m->rise * iv->dt;
+    double down = r->n_prev - m->fall * iv->dt;
+    if (iv->floor > up) {
+        iv->floor = up;
+        if (need > up)
+            iv->flags |= FCSIM_FLAG_LIFT;
+    } else if (iv->floor < down) {
+        iv->floor = down;
+    }
+}
+
+/* Engine speed floor: idle, or what lifting needs, within the rate
+ * limits; -1 if the vehicle lacks the data to lift. */
 static int step_speed_floor(const run *r, const cycle_row *b, interval *iv,
                             fcsim_error *err)
 {
     const model *m = r->m;
-    double need;
+    double need = 0;
     iv->floor = m->idle_rpm;
-    if (!(b->lift > 0))
-        return 0;
-    if (isnan(m->hyd.lift_area) || !(m->hyd.disp_cc > 0)) {
-        err_set(err, FCSIM_EINPUT, r->source, b->line, b->lift_col,
-                "lift_mps > 0 needs [hydraulics] %s in the vehicle (%s)",
-                isnan(m->hyd.lift_area) ? "lift_area_cm2" : "pump_displacement_cc",
-                isnan(m->hyd.lift_area) ? "piston area / mast ratio, cm^2"
-                                        : "pump cm^3/rev, > 0");
-        return -1;
+    if (b->lift > 0) {
+        if (isnan(m->hyd.lift_area) || !(m->hyd.disp_cc > 0)) {
+            err_set(err, FCSIM_EINPUT, r->source, b->line, b->lift_col,
+                    "lift_mps > 0 needs [hydraulics] %s in the vehicle (%s)",
+                    isnan(m->hyd.lift_area) ? "lift_area_cm2"
+                                            : "pump_displacement_cc",
+                    isnan(m->hyd.lift_area) ? "piston area / mast ratio, cm^2"
+                                            : "pump cm^3/rev, > 0");
+            return -1;
+        }
+        need = hyd_lift_rpm(&m->hyd, b->lift);
+        if (need > iv->floor)
+            iv->floor = need;
+        if (!isnan(m->hyd.lift_rpm) && m->hyd.lift_rpm > iv->floor)
+            iv->floor = m->hyd.lift_rpm;
+        if (iv->floor > m->max_rpm) {
+            iv->floor = m->max_rpm;
+            iv->flags |= FCSIM_FLAG_LIFT;
+        }
     }
-    need = hyd_lift_rpm(&m->hyd, b->lift);
-    if (need > iv->floor)
-        iv->floor = need;
-    if (!isnan(m->hyd.lift_rpm) && m->hyd.lift_rpm > iv->floor)
-        iv->floor = m->hyd.lift_rpm;
-    if (iv->floor > m->max_rpm) {
-        iv->floor = m->max_rpm;
-        iv->flags |= FCSIM_FLAG_LIFT;
-    }
+    limit_floor_rate(r, need, iv);
     return 0;
 }
 
@@ -299,6 +324,7 @@ static void step_engine(run *r, interval *iv)
                                             &r->c_fx, &r->c_fy);
     if (iv->fuel_rate < 0)
         iv->fuel_rate = 0;
+    r->n_prev = iv->n_e;
     r->w_prev = iv->w_e;
 }
 
@@ -457,6 +483,7 @@ static fcsim_status run_rows(const fcsim_vehicle *v, next_row_fn next,
     r.on_step = on_step;
     r.user = user;
     r.first_bad = NAN;
+    r.n_prev = m.idle_rpm;
     r.w_prev = m.idle_rpm * RPM_TO_RAD;
     got = next(ctx, &a, err);
     if (got > 0) {

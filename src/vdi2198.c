@@ -109,22 +109,22 @@ fcsim_status fcsim_vdi2198_set(fcsim_vdi2198 *p, const char *option,
 /* Planning a lap                                                       */
 /* ------------------------------------------------------------------ */
 
-/* A run of steps with linear speed from v0 to v1 (m/s). */
+/* A run of steps: speed (m/s) linear from v0 to v1 and fork speed
+ * (m/s) from lift0 to lift1 over the phase's step ends. */
 typedef struct phase {
     long steps;
     double v0, v1;
     char gear;
-    double lift;  /* m/s */
+    double lift0, lift1;
     double steer;
 } phase;
 
-#define MAX_PHASES 32
-
 typedef struct lap {
-    phase ph[MAX_PHASES];
-    int n;
+    phase *ph;
+    size_t n, cap;
     long steps;     /* all phases */
     double meters;
+    int nomem;      /* a phase could not be stored */
 } lap;
 
 static long whole_steps(double seconds, double dt)
@@ -132,60 +132,120 @@ static long whole_steps(double seconds, double dt)
     return lround(seconds / dt);
 }
 
-static void add(lap *l, long steps, double v0, double v1, char gear,
-                double lift, double steer)
+static void add_phase(lap *l, long steps, double v0, double v1, char gear,
+                      double lift0, double lift1, double steer)
 {
     phase *p;
-    if (steps <= 0)
+    if (steps <= 0 || l->nomem)
         return;
+    if (l->n == l->cap) {
+        size_t cap = l->cap ? 2 * l->cap : 64;
+        phase *ph = realloc(l->ph, cap * sizeof *ph);
+        if (!ph) {
+            l->nomem = 1;
+            return;
+        }
+        l->ph = ph;
+        l->cap = cap;
+    }
     p = &l->ph[l->n++];
     p->steps = steps;
     p->v0 = v0;
     p->v1 = v1;
     p->gear = gear;
-    p->lift = lift;
+    p->lift0 = lift0;
+    p->lift1 = lift1;
     p->steer = steer;
     l->steps += steps;
 }
 
-/* A trapezoidal (or triangular) move of d metres whose phases last whole
- * steps; the peak speed is adjusted so the distance is exact. */
-static void add_move(lap *l, double d, double vmax, double acc, double dec,
-                     double dt, char gear, double steer)
+static void add(lap *l, long steps, double v0, double v1, char gear,
+                double steer)
 {
-    double ramps = vmax * vmax / (2 * acc) + vmax * vmax / (2 * dec);
-    double ta, td, tc = 0, v;
-    long na, nd, nc;
-    if (ramps > d) {
-        double vpk = sqrt(2 * d * acc * dec / (acc + dec));
-        ta = vpk / acc;
-        td = vpk / dec;
-    } else {
-        ta = vmax / acc;
-        td = vmax / dec;
-        tc = (d - ramps) / vmax;
+    add_phase(l, steps, v0, v1, gear, 0, 0, steer);
+}
+
+/* Speed t seconds into an acceleration that builds up linearly to `acc`
+ * over tj seconds (jerk-limited launch), holds it, and is then limited by
+ * the specific power p (a*v <= p, m^2/s^3; 0 = no limit). */
+static double accel_speed(double t, double acc, double tj, double p)
+{
+    double vj = 0.5 * acc * tj, v1, t1;
+    if (t <= tj)
+        return 0.5 * acc * t * t / (tj > 0 ? tj : 1);
+    if (p <= 0)
+        return vj + acc * (t - tj);
+    v1 = p / acc; /* where the power limit takes over */
+    if (v1 < vj)
+        v1 = vj;
+    t1 = tj + (v1 - vj) / acc;
+    return t <= t1 ? vj + acc * (t - tj) : sqrt(v1 * v1 + 2 * p * (t - t1));
+}
+
+/* A move of d metres: accelerate (at acc, then power-limited) up to vmax
+ * or for as long as the distance allows, cruise, brake at dec.  Phases
+ * last whole steps; the speeds are then scaled so the trapezoidal
+ * distance is exactly d. */
+static void add_move(lap *l, double d, double vmax, double acc, double tj,
+                     double pw, double dec, double dt, char gear,
+                     double steer)
+{
+    double da = 0, best_da = 0, vpk = 0, cruise, scale, prev = 0;
+    long s, na = 0, nd = 1, nc, k;
+    for (s = 1;; s++) {
+        double v = accel_speed((double)s * dt, acc, tj, pw);
+        long ndec;
+        if (v > vmax)
+            v = vmax;
+        ndec = whole_steps(v / dec, dt);
+        if (ndec < 1)
+            ndec = 1;
+        da += 0.5 * (prev + v) * dt;
+        if (s > 1 && da + 0.5 * v * (double)ndec * dt > d)
+            break;
+        na = s;
+        best_da = da;
+        vpk = v;
+        nd = ndec;
+        if (v >= vmax || s > 1000000)
+            break;
+        prev = v;
     }
-    na = whole_steps(ta, dt);
-    nd = whole_steps(td, dt);
-    nc = whole_steps(tc, dt);
-    if (na < 1)
-        na = 1;
-    if (nd < 1)
-        nd = 1;
-    v = d / (dt * ((double)na / 2 + (double)nc + (double)nd / 2));
-    add(l, na, 0, v, gear, 0, steer);
-    add(l, nc, v, v, gear, 0, steer);
-    add(l, nd, v, 0, gear, 0, steer);
+    cruise = d - best_da - 0.5 * vpk * (double)nd * dt;
+    nc = cruise > 0 ? whole_steps(cruise / vpk, dt) : 0;
+    scale = d / (best_da + vpk * (double)nc * dt + 0.5 * vpk * (double)nd * dt);
+    for (k = 1, prev = 0; k <= na; k++) {
+        double v = accel_speed((double)k * dt, acc, tj, pw);
+        if (v > vmax)
+            v = vmax;
+        add(l, 1, prev * scale, v * scale, gear, steer);
+        prev = v;
+    }
+    add(l, nc, vpk * scale, vpk * scale, gear, steer);
+    add(l, nd, vpk * scale, 0, gear, steer);
     l->meters += d;
 }
 
-/* Lift (speed > 0) or lower over `stroke` metres in whole steps. */
-static void add_lift(lap *l, double stroke, double speed, double dt, int up)
+/* Lift `stroke` metres: the fork speed ramps up over nr steps (row
+ * values u*s/nr, s = 1..nr), then holds u; u is set so that the stroke
+ * is exact.  Lowering (up = 0) runs at constant speed. */
+static void add_lift(lap *l, double stroke, double speed, double ramp_s,
+                     double dt, int up)
 {
-    long n = whole_steps(stroke / speed, dt);
-    if (n < 1)
-        n = 1;
-    add(l, n, 0, 0, 'N', (up ? 1 : -1) * stroke / ((double)n * dt), 0);
+    long nr = up ? whole_steps(ramp_s, dt) : 0;
+    double ramp_steps = nr ? ((double)nr + 1) / 2 : 0;
+    long nc = lround(stroke / (speed * dt) - ramp_steps);
+    double u;
+    if (nc < 1)
+        nc = 1;
+    u = stroke / (dt * (ramp_steps + (double)nc));
+    if (!up) {
+        add_phase(l, nc, 0, 0, 'N', -u, -u, 0);
+        return;
+    }
+    if (nr)
+        add_phase(l, nr, 0, 0, 'N', u / (double)nr, u, 0);
+    add_phase(l, nc, 0, 0, 'N', u, u, 0);
 }
 
 /* One station visit: lift, pause, lower, dwell, reverse out, shuttle,
@@ -193,15 +253,16 @@ static void add_lift(lap *l, double stroke, double speed, double dt, int up)
 static void add_station(lap *l, const fcsim_vdi2198 *p, long extra_dwell)
 {
     double dt = p->dt_s, stroke = p->lift_m - p->travel_height_m;
-    add_lift(l, stroke, p->lift_mps, dt, 1);
-    add(l, whole_steps(p->dwell_top_s, dt), 0, 0, 'N', 0, 0);
-    add_lift(l, stroke, p->lower_mps, dt, 0);
-    add(l, whole_steps(p->dwell_s, dt) + extra_dwell, 0, 0, 'N', 0, 0);
-    add_move(l, p->reverse_m, p->rev_kmh / 3.6, p->rev_accel, p->rev_decel,
-             dt, 'R', p->steer_reverse);
-    add(l, whole_steps(p->shuttle_s, dt), 0, 0, 'N', 0, 0);
+    add_lift(l, stroke, p->lift_mps, p->lift_ramp_s, dt, 1);
+    add(l, whole_steps(p->dwell_top_s, dt), 0, 0, 'N', 0);
+    add_lift(l, stroke, p->lower_mps, 0, dt, 0);
+    add(l, whole_steps(p->dwell_s, dt) + extra_dwell, 0, 0, 'N', 0);
+    add_move(l, p->reverse_m, p->rev_kmh / 3.6, p->rev_accel, p->launch_s,
+             p->rev_power, p->rev_decel, dt, 'R', p->steer_reverse);
+    add(l, whole_steps(p->shuttle_s, dt), 0, 0, 'N', 0);
     add_move(l, p->track_m - p->offset_m, p->fwd_kmh / 3.6, p->fwd_accel,
-             p->fwd_decel, dt, 'F', p->steer_forward);
+             p->launch_s, p->fwd_power, p->fwd_decel, dt, 'F',
+             p->steer_forward);
 }
 
 /* Plan a lap that lasts exactly 3600/cycles_per_hour; 0 or -1. */
@@ -229,8 +290,10 @@ static int plan_lap(const fcsim_vdi2198 *p, lap *l, fcsim_error *err)
     add_station(l, p, 0);
     add_station(l, p, 0);
     spare = want - l->steps;
-    if (spare < 0)
-        return err_set(err, FCSIM_EINPUT, "fcsim cycle vdi2198", 0, 0,
+    free(l->ph);
+    if (spare < 0 || l->nomem)
+        return err_set(err, l->nomem ? FCSIM_ENOMEM : FCSIM_EINPUT,
+                       "fcsim cycle vdi2198", 0, 0,
                        "one lap needs %.1f s with these speeds, more than "
                        "the %.1f s that %g cycles per hour allow; raise the "
                        "speeds or lower cycles-per-hour",
@@ -239,6 +302,10 @@ static int plan_lap(const fcsim_vdi2198 *p, lap *l, fcsim_error *err)
     memset(l, 0, sizeof *l);
     add_station(l, p, spare / 2);
     add_station(l, p, spare - spare / 2);
+    if (l->nomem) {
+        free(l->ph);
+        return err_set(err, FCSIM_ENOMEM, NULL, 0, 0, "out of memory"), -1;
+    }
     return 0;
 }
 
@@ -316,32 +383,36 @@ fcsim_status fcsim_vdi2198_write(const fcsim_vdi2198 *p, fcsim_emit_fn emit,
     if (!p || !emit)
         return err_set(err, FCSIM_EARG, NULL, 0, 0,
                        "fcsim_vdi2198_write: NULL argument");
-    if (plan_lap(p, &l, err) < 0)
-        return FCSIM_EINPUT;
     total = whole_steps(p->duration_s, p->dt_s);
     if (fabs((double)total * p->dt_s - p->duration_s) > 1e-9 * p->duration_s)
         return err_set(err, FCSIM_EINPUT, "--duration-s", 0, 0,
                        "duration-s %g is not a whole number of %g s steps",
                        p->duration_s, p->dt_s);
+    if (plan_lap(p, &l, err) < 0)
+        return err->status;
     w.emit = emit;
     w.user = user;
     w.stopped = 0;
     write_header(&w, p, &l, total);
     write_row(&w, 0, 0, 'N', 0, 0);
     while (k < total && !w.stopped) {
-        int i;
+        size_t i;
         for (i = 0; i < l.n && k < total; i++) {
             const phase *ph = &l.ph[i];
             long s;
             for (s = 1; s <= ph->steps && k < total; s++) {
                 double f = (double)s / (double)ph->steps;
+                double g = ph->steps > 1
+                               ? (double)(s - 1) / (double)(ph->steps - 1)
+                               : 1;
                 k++;
                 write_row(&w, (double)k * p->dt_s,
-                          ph->v0 + f * (ph->v1 - ph->v0), ph->gear, ph->lift,
-                          ph->steer);
+                          ph->v0 + f * (ph->v1 - ph->v0), ph->gear,
+                          ph->lift0 + g * (ph->lift1 - ph->lift0), ph->steer);
             }
         }
     }
+    free(l.ph);
     if (w.stopped)
         return err_set(err, FCSIM_ESTOPPED, NULL, 0, 0,
                        "writing the cycle was stopped by its output callback");

@@ -299,6 +299,7 @@ TEST(run_audit_closes_on_every_fixture)
         {FIX "mixed.csv", "data/tmsn-alf-3500/vehicle.ini"},
         {FIX "mixed.csv", FIX "simple.ini"},
         {FIX "hyd.csv", "data/tmsn-alf-3500/vehicle.ini"},
+        {"cycles/vdi2198.csv", "data/tmsn-alf-3500/article-scope.ini"},
     };
     size_t i;
     for (i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
@@ -328,4 +329,54 @@ TEST(run_audit_closes_on_every_fixture)
         fcsim_cycle_free(c);
         fcsim_vehicle_free(v);
     }
+}
+
+/* Floor run-up limited to 400 rpm/s in 0.5 s steps, from idle 800 to a
+ * lift speed of 1500 rpm: 1000, 1200, 1400, 1500; the lift flow needs
+ * 1500 rpm, so the three limited intervals are lift-limited.  J = 0.1:
+ * the inertia torque is 0.1 * (200 rpm * 2 pi/60)/0.5 s = 4.1888 Nm.
+ * Falling at 1000 rpm/s: 1500 -> 1000 -> 800. */
+TEST(run_floor_rate_limits_by_hand)
+{
+    static const char *const sets[] = {
+        "hydraulics.pump_displacement_cc=50", "hydraulics.lifted_mass_kg=1000",
+        "hydraulics.lift_area_cm2=50", "engine.speed_rise_rpm_per_s=400",
+        "engine.speed_fall_rpm_per_s=1000", "engine.inertia_kgm2=0.1", NULL};
+    static const char cyc[] = "time_s,speed_kmh,lift_mps\n0,0,0\n"
+                              "0.5,0,0.25\n1,0,0.25\n1.5,0,0.25\n2,0,0.25\n"
+                              "2.5,0,0\n3,0,0\n3.5,0,0\n";
+    static const double rpm[] = {1000, 1200, 1400, 1500, 1000, 800, 800};
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    fcsim_summary s;
+    fcsim_error err;
+    capture cap;
+    size_t i;
+    memset(&cap, 0, sizeof cap);
+    CHECK(fcsim_vehicle_load(FIX "simple.ini", &v, &err) == FCSIM_OK);
+    for (i = 0; sets[i]; i++)
+        CHECK(fcsim_vehicle_set(v, sets[i], NULL, &err) == FCSIM_OK);
+    CHECK(fcsim_cycle_load_buffer(cyc, sizeof cyc - 1, "c.csv", &c, &err) ==
+          FCSIM_OK);
+    for (i = 0; i < 7; i++) {
+        cap.stop_after = (int)i + 1;
+        cap.n = 0;
+        CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_ESTOPPED);
+        CHECK_REL(cap.last.engine_rpm, rpm[i], 1e-12);
+        CHECK((cap.last.flags == FCSIM_FLAG_LIFT) == (i < 3));
+    }
+    /* interval 2 (1000 -> 1200 rpm): lift power at 1200 rpm plus inertia */
+    cap.stop_after = 2;
+    cap.n = 0;
+    CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_ESTOPPED);
+    CHECK_REL(cap.last.engine_torque_nm,
+              20 * (50 * 1200.0 / 1000) / 600 * 1000 / (1200 * 2 * PI / 60) +
+                  0.1 * (200 * 2 * PI / 60) / 0.5,
+              1e-12);
+    cap.stop_after = 0;
+    CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_OK);
+    CHECK(s.lift_limited_steps == 3);
+    check_audit(&s);
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
 }

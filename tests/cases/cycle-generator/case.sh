@@ -28,3 +28,13 @@ exit_is 3
 stderr_has "not a whole number of 0.7 s steps"
 run cycle other
 exit_is 2
+# the default driver accelerates at full throttle: a*v <= 1.6 W/kg (plus
+# the <= 3 % speed scaling that makes the distance exact), builds up its
+# acceleration over 1 s, and opens the lift valve over 2 s
+awk -F, '!/^#/ && NR > 13 { if (($3 == "F" || $3 == "R") && $2 > p) {
+        v0 = p / 3.6; v1 = $2 / 3.6; a = (v1 - v0) / 0.25; m = (v0 + v1) / 2
+        if (a * m > 1.6 * 1.03 * 1.03) { print "power", $1, a * m; bad = 1 }
+        if (p == 0 && a > 0.3) { print "launch", $1, a; bad = 1 } }
+    p = $2 } END { exit bad }' lap.csv || fail "driver profile exceeds its limits"
+awk -F, '!/^#/ && NR > 13 && $4 > 0 { n++; if (n == 1) first = $4; if (n == 8) full = $4 }
+    END { exit !(first > 0 && first < full / 7) }' lap.csv || fail "the lift does not ramp up"
