@@ -7,7 +7,7 @@ WARN    := -Wall -Wextra -Wshadow -Wconversion -Werror
 CFLAGS  ?= $(OPT)
 ALL_CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(WARN) \
               -Iinclude -Isrc $(CFLAGS)
-LDLIBS  := -lm
+LDLIBS  := -lm -pthread
 PREFIX  ?= /usr/local
 BUILD   ?= build
 
@@ -15,7 +15,7 @@ LIB_SRC := src/err.c src/util.c src/num.c src/lineio.c src/csv.c src/ini.c \
            src/csvtab.c src/table.c src/converter.c src/engine.c \
            src/vehicle.c src/cycle.c src/roadload.c src/driveline.c \
            src/hydraulics.c src/auxiliaries.c src/sim.c src/report.c \
-           src/vdi2198.c
+           src/vdi2198.c src/sweep.c src/batch.c
 LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
 HEADERS := $(wildcard include/*.h src/*.h src/*.def)
 

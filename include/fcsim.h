@@ -183,6 +183,8 @@ typedef struct fcsim_param_info {
 size_t fcsim_param_count(void);
 /* The i-th key (schema order), or NULL past the end. */
 const fcsim_param_info *fcsim_param(size_t i);
+/* The key named "SECTION.KEY", or NULL. */
+const fcsim_param_info *fcsim_param_find(const char *name);
 
 /* ------------------------------------------------------------------ */
 /* Cycle                                                                */
@@ -323,6 +325,58 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *vehicle,
                             const char *cycle_path, fcsim_step_fn on_step,
                             void *user, fcsim_summary *summary,
                             fcsim_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Design variants                                                      */
+/* ------------------------------------------------------------------ */
+
+/* A sweep is a base vehicle and one or more varied keys.  Variants are the
+ * full factorial of the value lists -- the first key varies slowest, the
+ * last fastest, like nested loops in the order the keys were added -- or,
+ * zipped, the i-th value of every list.  Variants are built on demand, so
+ * memory does not grow with their number; every value is parsed (and
+ * every table file loaded) once, when its key is added. */
+typedef struct fcsim_sweep fcsim_sweep;
+
+/* A sweep over a copy of `base` (later changes to base do not affect it).
+ * FCSIM_OK, FCSIM_ENOMEM, FCSIM_EARG.  Free with fcsim_sweep_free. */
+fcsim_status fcsim_sweep_new(const fcsim_vehicle *base, int zip,
+                             fcsim_sweep **out, fcsim_error *err);
+
+/* Add a varied key: "SECTION.KEY=V1,V2,..." or, for numeric keys,
+ * "SECTION.KEY=START:STOP:STEP" (STOP included when reached; values are
+ * rounded to 12 significant digits, and the text shown is the text used).
+ * Table keys take a list of paths (relative to the current folder).
+ * Returns FCSIM_OK; FCSIM_EARG for a malformed spec or --zip lists of
+ * different lengths; FCSIM_EINPUT/FCSIM_EIO/FCSIM_ENOMEM when a value is
+ * invalid or a table cannot be loaded.  err->path names "--vary SPEC". */
+fcsim_status fcsim_sweep_vary(fcsim_sweep *sweep, const char *spec,
+                              fcsim_error *err);
+
+size_t fcsim_sweep_dims(const fcsim_sweep *sweep);
+/* "SECTION.KEY" of a varied key, or NULL. */
+const char *fcsim_sweep_name(const fcsim_sweep *sweep, size_t dim);
+/* Number of variants (0 without varied keys; (size_t)-1 if it overflows). */
+size_t fcsim_sweep_count(const fcsim_sweep *sweep);
+/* Text of the value of key `dim` in `variant`, or NULL.  Owned by the
+ * sweep. */
+const char *fcsim_sweep_value(const fcsim_sweep *sweep, size_t variant,
+                              size_t dim);
+/* A new vehicle for `variant` (free with fcsim_vehicle_free).  FCSIM_OK,
+ * FCSIM_ENOMEM, FCSIM_EARG.  Create and free variants on one thread. */
+fcsim_status fcsim_sweep_vehicle(const fcsim_sweep *sweep, size_t variant,
+                                 fcsim_vehicle **out, fcsim_error *err);
+void fcsim_sweep_free(fcsim_sweep *sweep);
+
+/* Run vehicles[0..n) on one cycle with up to `jobs` threads (POSIX
+ * threads; jobs <= 1 runs on the calling thread).  Run i's result is
+ * summaries[i], statuses[i] and, on failure, errors[i]; the results do not
+ * depend on `jobs`.  Returns FCSIM_OK once every run has ended (look at
+ * statuses), or FCSIM_EARG. */
+fcsim_status fcsim_run_batch(fcsim_vehicle *const *vehicles, size_t n,
+                             const fcsim_cycle *cycle, unsigned jobs,
+                             fcsim_summary *summaries, fcsim_status *statuses,
+                             fcsim_error *errors);
 
 /* ------------------------------------------------------------------ */
 /* VDI 2198 cycle generator                                             */

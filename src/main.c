@@ -584,12 +584,839 @@ done:
     return code;
 }
 
+/* ------------------------------------------------------------------ */
+/* Shared by sweep, sensitivity and calibrate                           */
+/* ------------------------------------------------------------------ */
+
+typedef struct batch_opts {
+    const char **sets;
+    size_t nsets;
+    unsigned jobs;
+    const char *cycle, *vehicle;
+} batch_opts;
+
+/* Parse --jobs N; 0 or -1. */
+static int parse_jobs(const char *s, unsigned *jobs)
+{
+    char *end;
+    long n = strtol(s, &end, 10);
+    if (end == s || *end || n < 1 || n > 256)
+        return -1;
+    *jobs = (unsigned)n;
+    return 0;
+}
+
+/* Load the vehicle with its --set overrides and the whole cycle; an exit
+ * code (EXIT_OK on success). */
+static int load_batch_inputs(const batch_opts *b, fcsim_vehicle **v,
+                             fcsim_cycle **c)
+{
+    fcsim_error err;
+    size_t i;
+    *v = NULL;
+    *c = NULL;
+    if (fcsim_vehicle_load(b->vehicle, v, &err) != FCSIM_OK)
+        return report_error(&err);
+    for (i = 0; i < b->nsets; i++)
+        if (fcsim_vehicle_set(*v, b->sets[i], "--set", &err) != FCSIM_OK)
+            goto fail;
+    if (fcsim_vehicle_check(*v, &err) != FCSIM_OK ||
+        fcsim_cycle_load(b->cycle, c, &err) != FCSIM_OK)
+        goto fail;
+    return EXIT_OK;
+fail:
+    fcsim_vehicle_free(*v);
+    *v = NULL;
+    return report_error(&err);
+}
+
+/* Handle an option common to the batch commands; 1 if taken, 0 if not,
+ * -1 after a usage error (printed). */
+static int batch_option(int c, batch_opts *b)
+{
+    if (c == 's') {
+        if (!is_assignment(optarg)) {
+            usage_error("--set '%s': expected SECTION.KEY=VALUE", optarg);
+            return -1;
+        }
+        b->sets[b->nsets++] = optarg;
+        return 1;
+    }
+    if (c == 'j') {
+        if (parse_jobs(optarg, &b->jobs) < 0) {
+            usage_error("--jobs '%s': expected a whole number 1..256", optarg);
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+/* The two positional arguments; 0 or -1 (usage error printed). */
+static int batch_positional(int argc, char **argv, batch_opts *b)
+{
+    if (argc - optind != 2) {
+        usage_error("%s", "expected CYCLE.csv and VEHICLE.ini");
+        return -1;
+    }
+    b->cycle = argv[optind];
+    b->vehicle = argv[optind + 1];
+    return 0;
+}
+
+/* Write s as one CSV field (quoted when it holds ',', '"' or a newline). */
+static void csv_field(outfile *o, const char *s)
+{
+    if (!strpbrk(s, ",\"\r\n")) {
+        out_write(o, s, strlen(s));
+        return;
+    }
+    out_write(o, "\"", 1);
+    for (; *s; s++) {
+        out_write(o, s, 1);
+        if (*s == '"')
+            out_write(o, "\"", 1); /* a quote is doubled */
+    }
+    out_write(o, "\"", 1);
+}
+
+/* ------------------------------------------------------------------ */
+/* fcsim sweep                                                          */
+/* ------------------------------------------------------------------ */
+
+static void print_sweep_help(void)
+{
+    printf("Usage: %s sweep CYCLE.csv VEHICLE.ini --vary SPEC [--vary SPEC ...] [OPTIONS]\n"
+           "Run design variants and write one CSV row per variant: the varied values, then\n"
+           "the summary columns of 'fcsim --format csv'.\n\n"
+           "  --vary SECTION.KEY=V1,V2,...       a list of values (table keys: paths)\n"
+           "  --vary SECTION.KEY=START:STOP:STEP a numeric range, STOP included\n"
+           "  --zip                take the i-th value of every list (default: all\n"
+           "                       combinations; the first --vary varies slowest)\n"
+           "  -s, --set SECTION.KEY=VALUE  applies to every variant\n"
+           "  -j, --jobs N         run on N threads (same output as 1)\n"
+           "      --shard K/N      run the K-th of N contiguous slices of the variants\n"
+           "      --no-header      omit the header line\n"
+           "  -o, --output FILE    write to FILE (default stdout)\n"
+           "  -h, --help\n", prog);
+}
+
+typedef struct sweep_opts {
+    batch_opts b;
+    const char **varies;
+    size_t nvaries;
+    int zip, header;
+    unsigned long shard_k, shard_n;
+    const char *output;
+} sweep_opts;
+
+static int parse_shard(const char *s, unsigned long *k, unsigned long *n)
+{
+    char *end, *end2;
+    *k = strtoul(s, &end, 10);
+    if (end == s || *end != '/')
+        return -1;
+    *n = strtoul(end + 1, &end2, 10);
+    return end2 == end + 1 || *end2 || *n < 1 || *k < 1 || *k > *n ? -1 : 0;
+}
+
+static int parse_sweep(int argc, char **argv, sweep_opts *o, int *done)
+{
+    static const struct option longs[] = {
+        {"vary", required_argument, NULL, 'v'},
+        {"zip", no_argument, NULL, 'z'},
+        {"set", required_argument, NULL, 's'},
+        {"jobs", required_argument, NULL, 'j'},
+        {"shard", required_argument, NULL, 'k'},
+        {"no-header", no_argument, NULL, 'H'},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    int c, r;
+    *done = 0;
+    o->header = 1;
+    o->shard_k = o->shard_n = 1;
+    o->b.jobs = 1;
+    o->output = "-";
+    optind = 2;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":s:j:o:h", longs, NULL)) != -1) {
+        if ((r = batch_option(c, &o->b)) != 0) {
+            if (r < 0)
+                return EXIT_USAGE;
+            continue;
+        }
+        switch (c) {
+        case 'v': o->varies[o->nvaries++] = optarg; break;
+        case 'z': o->zip = 1; break;
+        case 'H': o->header = 0; break;
+        case 'o': o->output = optarg; break;
+        case 'k':
+            if (parse_shard(optarg, &o->shard_k, &o->shard_n) < 0)
+                return usage_error("--shard '%s': expected K/N with 1 <= K <= N",
+                                   optarg);
+            break;
+        case 'h': print_sweep_help(); *done = 1; return EXIT_OK;
+        case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
+        default: return usage_error("unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (batch_positional(argc, argv, &o->b) < 0)
+        return EXIT_USAGE;
+    if (o->nvaries == 0)
+        return usage_error("%s", "fcsim sweep needs at least one --vary");
+    return EXIT_OK;
+}
+
+/* Build the sweep; an exit code. */
+static int build_sweep(const sweep_opts *o, const fcsim_vehicle *v,
+                       fcsim_sweep **sw)
+{
+    fcsim_error err;
+    size_t i;
+    if (fcsim_sweep_new(v, o->zip, sw, &err) != FCSIM_OK)
+        return report_error(&err);
+    for (i = 0; i < o->nvaries; i++)
+        if (fcsim_sweep_vary(*sw, o->varies[i], &err) != FCSIM_OK) {
+            const char *eq = strchr(o->varies[i], '=');
+            char name[128] = "";
+            const fcsim_param_info *p;
+            if (eq && (size_t)(eq - o->varies[i]) < sizeof name)
+                memcpy(name, o->varies[i], (size_t)(eq - o->varies[i]));
+            p = fcsim_param_find(name);
+            fprintf(stderr, "%s\n", err.text);
+            /* a table that cannot be read is an input error; a bad spec
+             * or value is a usage error */
+            return p && p->kind == FCSIM_PARAM_TABLE &&
+                           err.status != FCSIM_EARG
+                       ? EXIT_INPUT
+                       : EXIT_USAGE;
+        }
+    return EXIT_OK;
+}
+
+/* Check every variant of [lo, hi) before anything is written. */
+static int check_variants(const fcsim_sweep *sw, size_t lo, size_t hi)
+{
+    fcsim_error err;
+    size_t i;
+    for (i = lo; i < hi; i++) {
+        fcsim_vehicle *v;
+        fcsim_status st = fcsim_sweep_vehicle(sw, i, &v, &err);
+        if (st == FCSIM_OK) {
+            st = fcsim_vehicle_check(v, &err);
+            fcsim_vehicle_free(v);
+        }
+        if (st != FCSIM_OK) {
+            fprintf(stderr, "%s (variant %zu)\n", err.text, i + 1);
+            return EXIT_INPUT;
+        }
+    }
+    return EXIT_OK;
+}
+
+static void sweep_header(outfile *out, const fcsim_sweep *sw)
+{
+    fcsim_summary zero;
+    char buf[4096];
+    size_t k, n;
+    memset(&zero, 0, sizeof zero);
+    for (k = 0; k < fcsim_sweep_dims(sw); k++) {
+        csv_field(out, fcsim_sweep_name(sw, k));
+        out_write(out, ",", 1);
+    }
+    n = fcsim_format_summary(buf, sizeof buf, &zero, FCSIM_FORMAT_CSV, 1);
+    (void)n;
+    out_write(out, buf, (size_t)(strchr(buf, '\n') - buf) + 1);
+}
+
+enum { SWEEP_CHUNK = 64 };
+
+/* Run variants [lo, hi) in chunks and write their rows in order. */
+static int run_variants(const sweep_opts *o, const fcsim_sweep *sw,
+                        const fcsim_cycle *c, size_t lo, size_t hi,
+                        outfile *out)
+{
+    size_t cap = SWEEP_CHUNK * (size_t)o->b.jobs, at, i, k;
+    fcsim_vehicle **vs = calloc(cap, sizeof *vs);
+    fcsim_summary *sum = calloc(cap, sizeof *sum);
+    fcsim_status *st = calloc(cap, sizeof *st);
+    fcsim_error *errs = calloc(cap, sizeof *errs);
+    int code = EXIT_OK;
+    if (!vs || !sum || !st || !errs) {
+        fprintf(stderr, "%s: out of memory\n", prog);
+        code = EXIT_INPUT;
+    }
+    for (at = lo; code == EXIT_OK && at < hi; at += cap) {
+        size_t n = hi - at < cap ? hi - at : cap;
+        for (i = 0; i < n; i++)
+            if (fcsim_sweep_vehicle(sw, at + i, &vs[i], &errs[i]) != FCSIM_OK)
+                vs[i] = NULL;
+        for (i = 0; i < n && vs[i]; i++)
+            ;
+        if (i < n) {
+            fprintf(stderr, "%s\n", errs[i].text);
+            code = EXIT_INPUT;
+        } else {
+            fcsim_run_batch(vs, n, c, o->b.jobs, sum, st, errs);
+        }
+        for (i = 0; code == EXIT_OK && i < n; i++) {
+            char row[4096];
+            size_t len;
+            if (st[i] != FCSIM_OK) {
+                fprintf(stderr, "%s (variant %zu)\n", errs[i].text, at + i + 1);
+                code = EXIT_INPUT;
+                break;
+            }
+            for (k = 0; k < fcsim_sweep_dims(sw); k++) {
+                csv_field(out, fcsim_sweep_value(sw, at + i, k));
+                out_write(out, ",", 1);
+            }
+            len = fcsim_format_summary(row, sizeof row, &sum[i],
+                                       FCSIM_FORMAT_CSV, 0);
+            out_write(out, row, len < sizeof row ? len : sizeof row - 1);
+        }
+        for (i = 0; i < n; i++) {
+            fcsim_vehicle_free(vs[i]);
+            vs[i] = NULL;
+        }
+        if (out->failed)
+            code = EXIT_INPUT;
+        else if (out->f == stdout && code == EXIT_OK)
+            fflush(stdout); /* stream each chunk */
+    }
+    free(vs);
+    free(sum);
+    free(st);
+    free(errs);
+    return code;
+}
+
+static int cmd_sweep(int argc, char **argv)
+{
+    sweep_opts o;
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    fcsim_sweep *sw = NULL;
+    outfile out;
+    size_t n, lo, hi;
+    int done, code;
+    memset(&o, 0, sizeof o);
+    o.b.sets = calloc((size_t)argc, sizeof *o.b.sets);
+    o.varies = calloc((size_t)argc, sizeof *o.varies);
+    if (!o.b.sets || !o.varies)
+        code = usage_error("%s", "out of memory");
+    else
+        code = parse_sweep(argc, argv, &o, &done);
+    if (code != EXIT_OK || done)
+        goto end;
+    code = load_batch_inputs(&o.b, &v, &c);
+    if (code == EXIT_OK)
+        code = build_sweep(&o, v, &sw);
+    if (code != EXIT_OK)
+        goto end;
+    n = fcsim_sweep_count(sw);
+    if (n == (size_t)-1) {
+        code = usage_error("%s", "the sweep has too many variants to count");
+        goto end;
+    }
+    lo = (size_t)((double)n * (double)(o.shard_k - 1) / (double)o.shard_n);
+    hi = (size_t)((double)n * (double)o.shard_k / (double)o.shard_n);
+    code = check_variants(sw, lo, hi);
+    if (code != EXIT_OK)
+        goto end;
+    if (strcmp(o.output, "-") == 0) {
+        memset(&out, 0, sizeof out); /* stream rows to stdout */
+        out.f = stdout;
+    } else if (out_open(&out, o.output) < 0) {
+        code = EXIT_INPUT;
+        goto end;
+    }
+    if (o.header)
+        sweep_header(&out, sw);
+    code = run_variants(&o, sw, c, lo, hi, &out);
+    if (out.f != stdout) {
+        if (code != EXIT_OK)
+            out_discard(&out);
+        else if (out_commit(&out) < 0)
+            code = EXIT_INPUT;
+    } else if (fflush(stdout) != 0 || out.failed) {
+        fprintf(stderr, "%s: cannot write to stdout\n", prog);
+        code = EXIT_INPUT;
+    }
+end:
+    fcsim_sweep_free(sw);
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+    free(o.b.sets);
+    free(o.varies);
+    return code;
+}
+
+/* ------------------------------------------------------------------ */
+/* fcsim sensitivity                                                    */
+/* ------------------------------------------------------------------ */
+
+/* The article's design levers (engine, gearbox, converter, ratios, wheel,
+ * mass), the loads fcsim adds, and the fuel density (elasticity -1). */
+static const char *const default_levers[] = {
+    "vehicle.mass_kg", "vehicle.wheel_radius_m", "vehicle.rolling_coeff",
+    "vehicle.rotating_mass_factor", "vehicle.frontal_area_m2",
+    "driveline.gear_ratio_forward", "driveline.differential_ratio",
+    "driveline.hub_ratio", "driveline.gearbox_efficiency",
+    "driveline.axle_efficiency", "converter.capacity_factor",
+    "engine.idle_rpm", "engine.inertia_kgm2", "hydraulics.lifted_mass_kg",
+    "hydraulics.pump_displacement_cc", "hydraulics.lift_rpm",
+    "hydraulics.standby_pressure_bar", "hydraulics.steer_kw",
+    "auxiliaries.fan_kw_at_rated", "auxiliaries.alternator_kw",
+    "auxiliaries.transmission_pump_kw_at_rated", "fuel.density_kg_per_l"};
+
+typedef struct lever {
+    const char *name;
+    double x0, lo, hi;      /* base and perturbed values */
+    double l_lo, l_hi;      /* L/h there */
+    double elasticity;
+    const char *scheme;     /* central, forward, backward */
+} lever;
+
+static void print_sensitivity_help(void)
+{
+    printf("Usage: %s sensitivity CYCLE.csv VEHICLE.ini [OPTIONS]\n"
+           "Elasticity of fuel L/h to each numeric parameter, (dL/L)/(dx/x), by central\n"
+           "differences (one-sided at the edge of a key's valid range), sorted by size.\n\n"
+           "  --params A,B,...     keys to perturb (default: the design levers below)\n"
+           "  --step PCT           relative step in %% (default 1)\n"
+           "  -f, --format text|csv|json\n"
+           "  -s, --set SECTION.KEY=VALUE, -j, --jobs N, -h, --help\n\n"
+           "Default keys (unset or zero ones are skipped):\n", prog);
+    {
+        size_t i;
+        for (i = 0; i < sizeof default_levers / sizeof *default_levers; i++)
+            printf("  %s\n", default_levers[i]);
+    }
+}
+
+/* Set the perturbed values of one lever from its base; 0, or -1 when the
+ * key cannot be perturbed (unset, zero, not numeric). */
+static int plan_lever(const fcsim_vehicle *v, lever *l, double h)
+{
+    const fcsim_param_info *p = fcsim_param_find(l->name);
+    double up, dn;
+    if (!p || p->kind == FCSIM_PARAM_TABLE ||
+        fcsim_vehicle_get(v, l->name, &l->x0, NULL) != FCSIM_OK ||
+        !(isfinite(l->x0) && l->x0 != 0))
+        return -1;
+    up = l->x0 * (1 + h);
+    dn = l->x0 * (1 - h);
+    l->scheme = "central";
+    if (up > p->hi || (p->hi_open && up >= p->hi)) {
+        up = l->x0;
+        l->scheme = "backward";
+    } else if (dn < p->lo || (p->lo_open && dn <= p->lo)) {
+        dn = l->x0;
+        l->scheme = "forward";
+    }
+    l->lo = dn;
+    l->hi = up;
+    return 0;
+}
+
+/* A clone of v with key=value (shortest exact text); NULL on error. */
+static fcsim_vehicle *with_value(const fcsim_vehicle *v, const char *key,
+                                 double x)
+{
+    fcsim_vehicle *c = fcsim_vehicle_clone(v);
+    char a[256], num[40];
+    fcsim_error err;
+    if (!c)
+        return NULL;
+    fcsim_format_double(num, sizeof num, x);
+    snprintf(a, sizeof a, "%s=%s", key, num);
+    if (fcsim_vehicle_set(c, a, "sensitivity", &err) != FCSIM_OK) {
+        fprintf(stderr, "%s\n", err.text);
+        fcsim_vehicle_free(c);
+        return NULL;
+    }
+    return c;
+}
+
+static int cmp_lever(const void *a, const void *b)
+{
+    const lever *x = a, *y = b;
+    double dx = fabs(x->elasticity), dy = fabs(y->elasticity);
+    if (dx != dy)
+        return dx < dy ? 1 : -1;
+    return strcmp(x->name, y->name);
+}
+
+/* Run base and 2 runs per lever; an exit code. */
+static int run_levers(const batch_opts *b, const fcsim_vehicle *v,
+                      const fcsim_cycle *c, lever *lv, size_t n, double *base)
+{
+    size_t m = 2 * n + 1, i;
+    fcsim_vehicle **vs = calloc(m, sizeof *vs);
+    fcsim_summary *sum = calloc(m, sizeof *sum);
+    fcsim_status *st = calloc(m, sizeof *st);
+    fcsim_error *errs = calloc(m, sizeof *errs);
+    int code = EXIT_OK;
+    if (!vs || !sum || !st || !errs)
+        code = EXIT_INPUT;
+    for (i = 0; code == EXIT_OK && i < n; i++)
+        if (!(vs[2 * i] = with_value(v, lv[i].name, lv[i].lo)) ||
+            !(vs[2 * i + 1] = with_value(v, lv[i].name, lv[i].hi)))
+            code = EXIT_INPUT;
+    if (code == EXIT_OK && !(vs[2 * n] = fcsim_vehicle_clone(v)))
+        code = EXIT_INPUT;
+    if (code == EXIT_OK)
+        fcsim_run_batch(vs, m, c, b->jobs, sum, st, errs);
+    for (i = 0; code == EXIT_OK && i < m; i++)
+        if (st[i] != FCSIM_OK)
+            code = report_error(&errs[i]);
+    if (code == EXIT_OK) {
+        *base = sum[2 * n].fuel_l_per_h;
+        for (i = 0; i < n; i++) {
+            lv[i].l_lo = sum[2 * i].fuel_l_per_h;
+            lv[i].l_hi = sum[2 * i + 1].fuel_l_per_h;
+            lv[i].elasticity = ((lv[i].l_hi - lv[i].l_lo) / *base) /
+                               ((lv[i].hi - lv[i].lo) / lv[i].x0);
+        }
+    }
+    for (i = 0; i < m; i++)
+        if (vs)
+            fcsim_vehicle_free(vs[i]);
+    free(vs);
+    free(sum);
+    free(st);
+    free(errs);
+    return code;
+}
+
+static void print_levers(const lever *lv, size_t n, double base, double h,
+                         fcsim_format f)
+{
+    size_t i;
+    char a[40], b[40], c[40], d[40];
+    if (f == FCSIM_FORMAT_JSON) {
+        fcsim_format_double(a, sizeof a, base);
+        printf("{\n  \"fuel_l_per_h\": %s,\n  \"step\": %g,\n  \"parameters\": [", a, h);
+        for (i = 0; i < n; i++) {
+            fcsim_format_double(a, sizeof a, lv[i].x0);
+            fcsim_format_double(b, sizeof b, lv[i].l_lo);
+            fcsim_format_double(c, sizeof c, lv[i].l_hi);
+            fcsim_format_double(d, sizeof d, lv[i].elasticity);
+            printf("%s\n    {\"parameter\": \"%s\", \"value\": %s, \"lph_minus\": %s, "
+                   "\"lph_plus\": %s, \"elasticity\": %s, \"difference\": \"%s\"}",
+                   i ? "," : "", lv[i].name, a, b, c, d, lv[i].scheme);
+        }
+        printf("\n  ]\n}\n");
+    } else if (f == FCSIM_FORMAT_CSV) {
+        printf("parameter,value,lph_minus,lph_plus,elasticity,difference\n");
+        for (i = 0; i < n; i++) {
+            fcsim_format_double(a, sizeof a, lv[i].x0);
+            fcsim_format_double(b, sizeof b, lv[i].l_lo);
+            fcsim_format_double(c, sizeof c, lv[i].l_hi);
+            fcsim_format_double(d, sizeof d, lv[i].elasticity);
+            printf("%s,%s,%s,%s,%s,%s\n", lv[i].name, a, b, c, d, lv[i].scheme);
+        }
+    } else {
+        printf("Fuel %.4f L/h; elasticity (dL/L)/(dx/x), step %g %%:\n\n", base,
+               100 * h);
+        printf("%-42s %12s %10s %10s %11s\n", "parameter", "value", "L/h -",
+               "L/h +", "elasticity");
+        for (i = 0; i < n; i++)
+            printf("%-42s %12.6g %10.4f %10.4f %+11.4f%s\n", lv[i].name,
+                   lv[i].x0, lv[i].l_lo, lv[i].l_hi, lv[i].elasticity,
+                   lv[i].scheme[0] == 'c' ? "" : lv[i].scheme[0] == 'f'
+                                                     ? " (forward)"
+                                                     : " (backward)");
+    }
+}
+
+/* Split "A,B,..." into names (pointers into a copy); count or -1. */
+static long split_list(char *s, const char **out, size_t max)
+{
+    size_t n = 0;
+    char *tok;
+    for (tok = strtok(s, ","); tok; tok = strtok(NULL, ",")) {
+        if (n == max)
+            return -1;
+        out[n++] = tok;
+    }
+    return (long)n;
+}
+
+static int cmd_sensitivity(int argc, char **argv)
+{
+    static const struct option longs[] = {
+        {"params", required_argument, NULL, 'p'},
+        {"step", required_argument, NULL, 't'},
+        {"format", required_argument, NULL, 'f'},
+        {"set", required_argument, NULL, 's'},
+        {"jobs", required_argument, NULL, 'j'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    enum { MAXL = 128 };
+    batch_opts b;
+    const char *names[MAXL];
+    lever lv[MAXL];
+    char *plist = NULL;
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    fcsim_format fmt = FCSIM_FORMAT_TEXT;
+    double h = 0.01, base = 0;
+    long nn = (long)(sizeof default_levers / sizeof *default_levers);
+    size_t i, n = 0;
+    int ch, r, code = EXIT_OK, explicit_list = 0;
+    memset(&b, 0, sizeof b);
+    b.jobs = 1;
+    b.sets = calloc((size_t)argc, sizeof *b.sets);
+    for (i = 0; i < (size_t)nn; i++)
+        names[i] = default_levers[i];
+    optind = 2;
+    opterr = 0;
+    while (code == EXIT_OK && b.sets &&
+           (ch = getopt_long(argc, argv, ":f:s:j:h", longs, NULL)) != -1) {
+        char *end;
+        if ((r = batch_option(ch, &b)) != 0) {
+            code = r < 0 ? EXIT_USAGE : EXIT_OK;
+            continue;
+        }
+        switch (ch) {
+        case 'p':
+            free(plist);
+            plist = malloc(strlen(optarg) + 1);
+            if (!plist || (memcpy(plist, optarg, strlen(optarg) + 1),
+                           (nn = split_list(plist, names, MAXL)) <= 0))
+                code = usage_error("--params '%s': expected A,B,...", optarg);
+            explicit_list = 1;
+            break;
+        case 't':
+            h = strtod(optarg, &end) / 100;
+            if (end == optarg || *end || !(h > 0 && h < 0.5))
+                code = usage_error("--step '%s': expected a percentage in (0, 50)",
+                                   optarg);
+            break;
+        case 'f':
+            if (!strcmp(optarg, "text")) fmt = FCSIM_FORMAT_TEXT;
+            else if (!strcmp(optarg, "csv")) fmt = FCSIM_FORMAT_CSV;
+            else if (!strcmp(optarg, "json")) fmt = FCSIM_FORMAT_JSON;
+            else code = usage_error("--format '%s': expected text, json or csv", optarg);
+            break;
+        case 'h': print_sensitivity_help(); goto end;
+        case ':': code = usage_error("option '%s' needs a value", argv[optind - 1]); break;
+        default: code = usage_error("unknown option '%s'", argv[optind - 1]); break;
+        }
+    }
+    if (!b.sets)
+        code = usage_error("%s", "out of memory");
+    if (code != EXIT_OK || batch_positional(argc, argv, &b) < 0) {
+        code = code != EXIT_OK ? code : EXIT_USAGE;
+        goto end;
+    }
+    code = load_batch_inputs(&b, &v, &c);
+    for (i = 0; code == EXIT_OK && i < (size_t)nn; i++) {
+        lv[n].name = names[i];
+        if (plan_lever(v, &lv[n], h) == 0)
+            n++;
+        else if (explicit_list)
+            code = usage_error("--params: '%s' is not a set, non-zero numeric "
+                               "vehicle key",
+                               names[i]);
+    }
+    if (code == EXIT_OK)
+        code = run_levers(&b, v, c, lv, n, &base);
+    if (code == EXIT_OK) {
+        qsort(lv, n, sizeof *lv, cmp_lever);
+        print_levers(lv, n, base, h, fmt);
+        if (fflush(stdout) != 0)
+            code = EXIT_INPUT;
+    }
+end:
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+    free(plist);
+    free(b.sets);
+    return code;
+}
+
+/* ------------------------------------------------------------------ */
+/* fcsim calibrate                                                      */
+/* ------------------------------------------------------------------ */
+
+static void print_calibrate_help(void)
+{
+    printf("Usage: %s calibrate CYCLE.csv VEHICLE.ini --target-lph X --param SECTION.KEY\n"
+           "                       [--range LO:HI] [OPTIONS]\n"
+           "Find the value of one numeric key that reproduces a measured fuel rate, by\n"
+           "bracketed root finding (Illinois method) in [LO, HI] (default: half to twice\n"
+           "the current value, within the key's valid range).\n\n"
+           "  -s, --set SECTION.KEY=VALUE, -h, --help\n", prog);
+}
+
+/* L/h with key = x; NaN on failure (message printed). */
+static double lph_at(const fcsim_vehicle *v, const fcsim_cycle *c,
+                     const char *key, double x)
+{
+    fcsim_vehicle *w = with_value(v, key, x);
+    fcsim_summary s;
+    fcsim_error err;
+    double r = NAN;
+    if (!w)
+        return NAN;
+    if (fcsim_run(w, c, NULL, NULL, &s, &err) == FCSIM_OK)
+        r = s.fuel_l_per_h;
+    else
+        fprintf(stderr, "%s\n", err.text);
+    fcsim_vehicle_free(w);
+    return r;
+}
+
+/* Illinois regula falsi on f(x) = lph(x) - target over a bracket. */
+static int illinois(const fcsim_vehicle *v, const fcsim_cycle *c,
+                    const char *key, double target, double a, double b,
+                    double *x, double *res, int *iters)
+{
+    double fa = lph_at(v, c, key, a) - target, fb = lph_at(v, c, key, b) - target;
+    int side = 0, it;
+    if (isnan(fa) || isnan(fb))
+        return EXIT_INPUT;
+    if (fa * fb > 0) {
+        fprintf(stderr,
+                "%s: cannot bracket %g L/h with %s in [%g, %g]: the fuel rate "
+                "is %.4f L/h at %g and %.4f L/h at %g; widen --range\n",
+                prog, target, key, a, b, fa + target, a, fb + target, b);
+        return EXIT_INPUT;
+    }
+    *x = fabs(fa) < fabs(fb) ? a : b;
+    *res = fabs(fa) < fabs(fb) ? fa : fb;
+    for (it = 1; it <= 200 && *res != 0; it++) {
+        double cx = (a * fb - b * fa) / (fb - fa), fc;
+        if (!(cx > (a < b ? a : b) && cx < (a < b ? b : a)))
+            cx = 0.5 * (a + b);
+        fc = lph_at(v, c, key, cx) - target;
+        if (isnan(fc))
+            return EXIT_INPUT;
+        *x = cx;
+        *res = fc;
+        *iters = it;
+        if (fabs(fc) <= 1e-10 * target || fabs(b - a) <= 1e-13 * fabs(cx))
+            break;
+        if (fc * fb > 0) {
+            b = cx;
+            fb = fc;
+            if (side == -1)
+                fa /= 2;
+            side = -1;
+        } else {
+            a = cx;
+            fa = fc;
+            if (side == 1)
+                fb /= 2;
+            side = 1;
+        }
+    }
+    return EXIT_OK;
+}
+
+static int cmd_calibrate(int argc, char **argv)
+{
+    static const struct option longs[] = {
+        {"target-lph", required_argument, NULL, 't'},
+        {"param", required_argument, NULL, 'p'},
+        {"range", required_argument, NULL, 'r'},
+        {"set", required_argument, NULL, 's'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    batch_opts b;
+    fcsim_vehicle *v = NULL;
+    fcsim_cycle *c = NULL;
+    const fcsim_param_info *p = NULL;
+    const char *key = NULL;
+    double target = NAN, lo = NAN, hi = NAN, x0 = NAN, x = NAN, res = NAN;
+    int ch, r, code = EXIT_OK, iters = 0;
+    memset(&b, 0, sizeof b);
+    b.jobs = 1;
+    b.sets = calloc((size_t)argc, sizeof *b.sets);
+    optind = 2;
+    opterr = 0;
+    while (code == EXIT_OK && b.sets &&
+           (ch = getopt_long(argc, argv, ":s:h", longs, NULL)) != -1) {
+        char *end;
+        if ((r = batch_option(ch, &b)) != 0) {
+            code = r < 0 ? EXIT_USAGE : EXIT_OK;
+            continue;
+        }
+        switch (ch) {
+        case 't':
+            target = strtod(optarg, &end);
+            if (end == optarg || *end || !(target > 0) || !isfinite(target))
+                code = usage_error("--target-lph '%s': expected a fuel rate > 0",
+                                   optarg);
+            break;
+        case 'p': key = optarg; break;
+        case 'r':
+            lo = strtod(optarg, &end);
+            if (end == optarg || *end != ':' ||
+                (hi = strtod(end + 1, &end), *end) || !(lo < hi))
+                code = usage_error("--range '%s': expected LO:HI with LO < HI",
+                                   optarg);
+            break;
+        case 'h': print_calibrate_help(); goto end;
+        case ':': code = usage_error("option '%s' needs a value", argv[optind - 1]); break;
+        default: code = usage_error("unknown option '%s'", argv[optind - 1]); break;
+        }
+    }
+    if (!b.sets)
+        code = usage_error("%s", "out of memory");
+    if (code == EXIT_OK && (isnan(target) || !key))
+        code = usage_error("%s", "calibrate needs --target-lph X and --param SECTION.KEY");
+    if (code == EXIT_OK && (!(p = fcsim_param_find(key)) || p->kind == FCSIM_PARAM_TABLE))
+        code = usage_error("--param '%s': expected a numeric vehicle key", key);
+    if (code != EXIT_OK || batch_positional(argc, argv, &b) < 0) {
+        code = code != EXIT_OK ? code : EXIT_USAGE;
+        goto end;
+    }
+    code = load_batch_inputs(&b, &v, &c);
+    if (code != EXIT_OK)
+        goto end;
+    fcsim_vehicle_get(v, key, &x0, NULL);
+    if (isnan(lo)) {
+        if (!(isfinite(x0) && x0 > 0)) {
+            code = usage_error("--param '%s' has no positive value to start "
+                               "from; give --range LO:HI", key);
+            goto end;
+        }
+        lo = x0 / 2 < p->lo ? p->lo : x0 / 2;
+        hi = 2 * x0 > p->hi ? p->hi : 2 * x0;
+    }
+    code = illinois(v, c, key, target, lo, hi, &x, &res, &iters);
+    if (code == EXIT_OK) {
+        char num[40], rb[40];
+        fcsim_format_double(num, sizeof num, x);
+        printf("%s = %s\n", key, num);
+        fcsim_format_double(rb, sizeof rb, res);
+        printf("fuel %.6f L/h, target %g L/h, residual %s L/h, %d iterations "
+               "in [%g, %g]\n", res + target, target, rb, iters, lo, hi);
+    }
+end:
+    fcsim_cycle_free(c);
+    fcsim_vehicle_free(v);
+    free(b.sets);
+    return code;
+}
+
 int main(int argc, char **argv)
 {
     options o;
     int done, code;
     if (argc >= 2 && strcmp(argv[1], "cycle") == 0)
         return cmd_cycle(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "sweep") == 0)
+        return cmd_sweep(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "sensitivity") == 0)
+        return cmd_sensitivity(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "calibrate") == 0)
+        return cmd_calibrate(argc, argv);
     code = parse_options(argc, argv, &o, &done);
     if (code == EXIT_OK && !done)
         code = simulate(&o);

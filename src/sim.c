@@ -37,6 +37,7 @@ typedef struct model {
     hyd_params hyd;
     aux_params aux;
     const tc_table *tc;
+    double tc_factor;   /* capacity factor applied to mp1000 */
     const curve *full_load;
     grid fuel;          /* g/h over rpm x Nm */
     int fuel_owned;     /* fuel arrays belong to the model */
@@ -94,6 +95,7 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
     m->aux.tpump_kw = p->auxiliaries_transmission_pump_kw_at_rated;
     m->aux.const_kw = p->auxiliaries_alternator_kw + p->auxiliaries_other_kw;
     m->tc = &p->converter_table->u.tc;
+    m->tc_factor = p->converter_capacity_factor;
     m->full_load = &p->engine_full_load->u.fl;
     m->idle_rpm = p->engine_idle_rpm;
     m->max_rpm = isnan(p->engine_max_rpm) ? p->engine_rated_rpm
@@ -237,7 +239,7 @@ static void converter_held(run *r, interval *iv)
     tc_held(r->m->tc, iv->n_t, iv->floor, &r->c_held, &pt);
     iv->n_e = iv->floor;
     iv->nu = pt.nu;
-    iv->t_pump = pt.t_pump;
+    iv->t_pump = pt.t_pump * r->m->tc_factor;
     iv->t_turb = pt.mu * pt.t_pump;
 }
 
@@ -273,7 +275,10 @@ static void step_converter(run *r, interval *iv)
     iv->t_req = driveline_turbine_torque(&m->line, i, iv->rl.force);
     {
         tc_point pt;
-        tc_solve(m->tc, iv->n_t, iv->t_req, &r->c_tc, &pt);
+        /* a table scaled by f carries T at the point where the unscaled
+         * one carries T/f; the pump torque T_t/mu is the same */
+        tc_solve(m->tc, iv->n_t, iv->t_req / m->tc_factor, &r->c_tc, &pt);
+        pt.t_pump *= m->tc_factor;
         if (pt.n_pump >= iv->floor) {
             iv->mode = FCSIM_MODE_DRIVE;
             iv->n_e = pt.n_pump;

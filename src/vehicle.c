@@ -56,6 +56,15 @@ const fcsim_param_info *fcsim_param(size_t i)
 
 static int is_table(int id) { return defs[id].kind >= PKIND_TABLE_CONVERTER; }
 
+const fcsim_param_info *fcsim_param_find(const char *name)
+{
+    size_t i;
+    for (i = 0; name && i < N_PARAMS; i++)
+        if (strcmp(defs[i].name, name) == 0)
+            return &defs[i].info;
+    return NULL;
+}
+
 static double *num_slot(params *p, int id)
 {
     return (double *)(void *)((char *)p + defs[id].offset);
@@ -192,62 +201,114 @@ static void set_defaults(fcsim_vehicle *v)
     }
 }
 
-/* Add an origin name; its index, or -1 when out of memory. */
-static int add_name(fcsim_vehicle *v, const char *name, int is_ini)
+static void pool_release(name_pool *p)
 {
-    char **names = realloc(v->names, (v->nnames + 1) * sizeof *names);
+    size_t i;
+    if (!p || --p->refs > 0)
+        return;
+    for (i = 0; i < p->n; i++)
+        free(p->names[i]);
+    free(p->names);
+    free(p->is_ini);
+    free(p);
+}
+
+/* Append a name to a pool; its index, or -1 when out of memory. */
+static int pool_add(name_pool *p, const char *name, int is_ini)
+{
+    char **names = realloc(p->names, (p->n + 1) * sizeof *names);
     unsigned char *flags;
     if (!names)
         return -1;
-    v->names = names;
-    flags = realloc(v->is_ini, v->nnames + 1);
+    p->names = names;
+    flags = realloc(p->is_ini, p->n + 1);
     if (!flags)
         return -1;
-    v->is_ini = flags;
-    v->names[v->nnames] = util_strdup(name);
-    if (!v->names[v->nnames])
+    p->is_ini = flags;
+    p->names[p->n] = util_strdup(name);
+    if (!p->names[p->n])
         return -1;
-    v->is_ini[v->nnames] = (unsigned char)is_ini;
-    return (int)v->nnames++;
+    p->is_ini[p->n] = (unsigned char)is_ini;
+    return (int)p->n++;
+}
+
+/* A private copy of a shared pool; NULL when out of memory. */
+static name_pool *pool_copy(const name_pool *src)
+{
+    name_pool *p = calloc(1, sizeof *p);
+    size_t i;
+    if (!p)
+        return NULL;
+    p->refs = 1;
+    for (i = 0; i < src->n; i++)
+        if (pool_add(p, src->names[i], src->is_ini[i]) < 0) {
+            pool_release(p);
+            return NULL;
+        }
+    return p;
+}
+
+static const char *vname(const fcsim_vehicle *v, size_t i)
+{
+    return v->pool->names[i];
+}
+
+/* Add an origin name (copying a shared pool first); its index, or -1
+ * when out of memory. */
+static int add_name(fcsim_vehicle *v, const char *name, int is_ini)
+{
+    if (v->pool->refs > 1) {
+        name_pool *own = pool_copy(v->pool);
+        if (!own)
+            return -1;
+        pool_release(v->pool);
+        v->pool = own;
+    }
+    return pool_add(v->pool, name, is_ini);
+}
+
+/* A vehicle with defaults and an empty name pool; NULL without memory. */
+static fcsim_vehicle *vehicle_new(void)
+{
+    fcsim_vehicle *v = calloc(1, sizeof *v);
+    if (!v)
+        return NULL;
+    v->pool = calloc(1, sizeof *v->pool);
+    if (!v->pool) {
+        free(v);
+        return NULL;
+    }
+    v->pool->refs = 1;
+    set_defaults(v);
+    return v;
 }
 
 void fcsim_vehicle_free(fcsim_vehicle *v)
 {
-    size_t i;
     int id;
     if (!v)
         return;
     for (id = 0; id < N_PARAMS; id++)
         if (is_table(id))
             tabfile_release(table_value(&v->p, id));
-    for (i = 0; i < v->nnames; i++)
-        free(v->names[i]);
-    free(v->names);
-    free(v->is_ini);
+    pool_release(v->pool);
     free(v);
 }
 
 fcsim_vehicle *fcsim_vehicle_clone(const fcsim_vehicle *src)
 {
     fcsim_vehicle *v;
-    size_t i;
     int id;
     if (!src)
         return NULL;
-    v = calloc(1, sizeof *v);
+    v = malloc(sizeof *v);
     if (!v)
         return NULL;
-    v->p = src->p;
-    memcpy(v->org, src->org, sizeof v->org);
-    v->fs = src->fs;
+    *v = *src;
+    v->pool->refs++;
     for (id = 0; id < N_PARAMS; id++)
         if (is_table(id))
             tabfile_retain(table_value(&v->p, id));
-    for (i = 0; i < src->nnames; i++)
-        if (add_name(v, src->names[i], src->is_ini[i]) < 0) {
-            fcsim_vehicle_free(v);
-            return NULL;
-        }
     return v;
 }
 
@@ -257,9 +318,9 @@ const char *fcsim_vehicle_file(const fcsim_vehicle *v, size_t i)
     int id;
     if (!v)
         return NULL;
-    for (k = 0; k < v->nnames; k++)
-        if (v->is_ini[k] && i-- == 0)
-            return v->names[k];
+    for (k = 0; k < v->pool->n; k++)
+        if (v->pool->is_ini[k] && i-- == 0)
+            return vname(v, k);
     for (id = 0; id < N_PARAMS; id++)
         if (is_table(id) && table_value(&v->p, id) && i-- == 0)
             return table_value(&v->p, id)->path;
@@ -271,13 +332,13 @@ fcsim_status vehicle_err_at(const fcsim_vehicle *v, int id, fcsim_error *err,
 {
     char msg[FCSIM_MESSAGE_MAX];
     const val_origin *o = &v->org[id];
-    const char *where = o->file >= 0 ? v->names[o->file] : NULL;
+    const char *where = o->file >= 0 ? vname(v, (size_t)o->file) : NULL;
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     if (!where) /* a default value: attribute to the main ini */
-        where = v->nnames ? v->names[0] : "vehicle";
+        where = v->pool->n ? vname(v, 0) : "vehicle";
     return err_set(err, FCSIM_EINPUT, where, o->line, o->col, "%s", msg);
 }
 
@@ -367,31 +428,57 @@ static int parse_table(const fcsim_vehicle *v, int id, const char *text,
     return st == FCSIM_OK ? 0 : -1;
 }
 
+/* Parse the text of parameter id into *out (a table is loaded and owned
+ * by *out); 0 or -1.  The vehicle is not changed. */
+static int parse_value(const fcsim_vehicle *v, int id, const char *text,
+                       const loc *l, vehicle_value *out, fcsim_error *err)
+{
+    const pdef *d = &defs[id];
+    out->id = id;
+    out->num = NAN;
+    out->tab = NULL;
+    out->origin.line = l->line;
+    out->origin.col = l->col;
+    if (is_table(id))
+        return parse_table(v, id, text, l, &out->tab, err);
+    if (!text[0] && d->kind != PKIND_REQUIRED) {
+        /* an empty value restores the default (or unsets) */
+        out->num = d->kind == PKIND_DEFAULT ? d->info.default_value : NAN;
+        return 0;
+    }
+    return parse_number(id, text, l, &out->num, err);
+}
+
+void vehicle_value_apply(fcsim_vehicle *v, const vehicle_value *val)
+{
+    int id = val->id;
+    if (is_table(id)) {
+        tabfile_retain(val->tab);
+        tabfile_release(table_value(&v->p, id));
+        *table_slot(&v->p, id) = val->tab;
+    } else {
+        *num_slot(&v->p, id) = val->num;
+    }
+    v->org[id] = val->origin;
+}
+
+void vehicle_value_release(vehicle_value *val)
+{
+    tabfile_release(val->tab);
+    val->tab = NULL;
+}
+
 /* Parse and store one value, attributing it to names[file]; 0 or -1.
  * On failure the vehicle is unchanged. */
 static int assign(fcsim_vehicle *v, int id, const char *text, const loc *l,
                   int file, fcsim_error *err)
 {
-    double x = NAN;
-    tabfile *t = NULL;
-    const pdef *d = &defs[id];
-    if (is_table(id)) {
-        if (parse_table(v, id, text, l, &t, err) < 0)
-            return -1;
-        tabfile_release(table_value(&v->p, id));
-        *table_slot(&v->p, id) = t;
-    } else if (!text[0] && d->kind != PKIND_REQUIRED) {
-        /* an empty value restores the default (or unsets) */
-        *num_slot(&v->p, id) =
-            d->kind == PKIND_DEFAULT ? d->info.default_value : NAN;
-    } else {
-        if (parse_number(id, text, l, &x, err) < 0)
-            return -1;
-        *num_slot(&v->p, id) = x;
-    }
-    v->org[id].file = file;
-    v->org[id].line = l->line;
-    v->org[id].col = l->col;
+    vehicle_value val;
+    if (parse_value(v, id, text, l, &val, err) < 0)
+        return -1;
+    val.origin.file = file;
+    vehicle_value_apply(v, &val);
+    vehicle_value_release(&val);
     return 0;
 }
 
@@ -515,7 +602,7 @@ static int load_file(fcsim_vehicle *v, const char *path, int depth,
         err_nomem(err, path);
         return -1;
     }
-    c.path = v->names[c.file];
+    c.path = vname(v, (size_t)c.file);
     c.dir = util_dirname(c.path);
     if (!c.dir) {
         err_nomem(err, path);
@@ -550,11 +637,10 @@ static fcsim_status vehicle_load(const char *path, const fcsim_memfs *fs,
     if (!path || !out)
         return err_set(err, FCSIM_EARG, NULL, 0, 0,
                        "fcsim_vehicle_load: NULL argument");
-    v = calloc(1, sizeof *v);
+    v = vehicle_new();
     if (!v)
         return err_nomem(err, path);
     v->fs = fs;
-    set_defaults(v);
     if (load_file(v, path, 0, NULL, err) < 0) {
         fcsim_vehicle_free(v);
         return err->status;
@@ -631,21 +717,15 @@ static int lookup_name(const char *name, size_t len, const char *where,
     return id;
 }
 
-fcsim_status fcsim_vehicle_set(fcsim_vehicle *v, const char *assignment,
-                               const char *who, fcsim_error *err)
+fcsim_status vehicle_value_parse(fcsim_vehicle *v, const char *assignment,
+                                 const char *who, vehicle_value *out,
+                                 fcsim_error *err)
 {
-    fcsim_error local;
     char where[FCSIM_PATH_MAX];
     const char *eq, *value;
     int id, file;
     loc l;
-    if (!err)
-        err = &local;
-    if (!v || !assignment)
-        return err_set(err, FCSIM_EARG, NULL, 0, 0,
-                       "fcsim_vehicle_set: NULL argument");
-    snprintf(where, sizeof where, "%s %s", who ? who : "--set",
-             assignment);
+    snprintf(where, sizeof where, "%s %s", who ? who : "--set", assignment);
     eq = strchr(assignment, '=');
     if (!eq)
         return err_set(err, FCSIM_EINPUT, where, 0, 0,
@@ -660,12 +740,40 @@ fcsim_status fcsim_vehicle_set(fcsim_vehicle *v, const char *assignment,
     l.line = 0;
     l.col = 0;
     l.dir = NULL; /* relative to the current folder */
-    file = add_name(v, where, 0);
-    if (file < 0)
-        return err_nomem(err, where);
-    if (assign(v, id, value, &l, file, err) < 0)
+    if (parse_value(v, id, value, &l, out, err) < 0)
         return err->status;
+    file = add_name(v, where, 0);
+    if (file < 0) {
+        vehicle_value_release(out);
+        return err_nomem(err, where);
+    }
+    out->origin.file = file;
     return FCSIM_OK;
+}
+
+fcsim_status fcsim_vehicle_set(fcsim_vehicle *v, const char *assignment,
+                               const char *who, fcsim_error *err)
+{
+    fcsim_error local;
+    vehicle_value val;
+    fcsim_status st;
+    if (!err)
+        err = &local;
+    if (!v || !assignment)
+        return err_set(err, FCSIM_EARG, NULL, 0, 0,
+                       "fcsim_vehicle_set: NULL argument");
+    st = vehicle_value_parse(v, assignment, who, &val, err);
+    if (st != FCSIM_OK)
+        return st;
+    vehicle_value_apply(v, &val);
+    vehicle_value_release(&val);
+    return FCSIM_OK;
+}
+
+int vehicle_is_table(const char *name)
+{
+    const fcsim_param_info *p = fcsim_param_find(name);
+    return p && p->kind == FCSIM_PARAM_TABLE;
 }
 
 fcsim_status fcsim_vehicle_get(const fcsim_vehicle *v, const char *name,
@@ -701,7 +809,7 @@ static fcsim_status check_required(const fcsim_vehicle *v, fcsim_error *err)
                                       isnan(num_value(&v->p, id)));
         if (missing)
             return err_set(err, FCSIM_EINPUT,
-                           v->nnames ? v->names[0] : "vehicle", 0, 0,
+                           v->pool->n ? vname(v, 0) : "vehicle", 0, 0,
                            "missing [%s] %s (%s, %s); add it to the file",
                            defs[id].info.section, defs[id].info.key,
                            defs[id].info.unit, defs[id].info.help);

@@ -58,14 +58,47 @@ typedef struct val_origin {
     long line, col;
 } val_origin;
 
+/* Origin names (ini paths and override texts), shared by a vehicle and
+ * its clones until one of them adds a name (copy on write). */
+typedef struct name_pool {
+    int refs;
+    size_t n;
+    char **names;
+    unsigned char *is_ini; /* names[i] is an ini file */
+} name_pool;
+
 struct fcsim_vehicle {
     params p;
     val_origin org[N_PARAMS];
-    char **names;          /* ini paths and override texts */
-    unsigned char *is_ini; /* names[i] is an ini file */
-    size_t nnames;
+    name_pool *pool;       /* never NULL */
     const fcsim_memfs *fs; /* NULL: the file system */
 };
+
+/* One parsed value of one key, ready to be applied to many vehicles (a
+ * table is loaded once and shared). */
+typedef struct vehicle_value {
+    int id;            /* enum param_id */
+    double num;        /* numeric keys (NaN: unset) */
+    tabfile *tab;      /* table keys: one reference owned by the value */
+    val_origin origin; /* names[] index in the vehicle it was parsed for */
+} vehicle_value;
+
+/* Parse "SECTION.KEY=VALUE" as fcsim_vehicle_set does, without changing
+ * the vehicle's values; `who` names the option in messages.  The value's
+ * origin is recorded in v's names, so it stays valid in v's later
+ * clones.  FCSIM_OK or an error status. */
+fcsim_status vehicle_value_parse(fcsim_vehicle *v, const char *assignment,
+                                 const char *who, vehicle_value *out,
+                                 fcsim_error *err);
+
+/* Set the value in v (a table gains a reference). */
+void vehicle_value_apply(fcsim_vehicle *v, const vehicle_value *val);
+
+/* Drop the value's own table reference. */
+void vehicle_value_release(vehicle_value *val);
+
+/* Non-zero when "SECTION.KEY" names a table key. */
+int vehicle_is_table(const char *name);
 
 /* Fill err with a message located at the value of parameter `id`. */
 fcsim_status vehicle_err_at(const fcsim_vehicle *v, int id, fcsim_error *err,

@@ -1,0 +1,26 @@
+# the elasticity of litres on fuel density is -1: by central differences
+# with step h it is exactly -1/(1 - h^2) = -1.0001 at h = 1 %
+C="$ROOT/cycles/vdi2198.csv"
+V="$ROOT/data/tmsn-alf-3500/vehicle.ini"
+run sensitivity "$C" "$V" --params fuel.density_kg_per_l,vehicle.mass_kg --format csv
+exit_is 0
+cp "$W/.out" s.csv
+csv_is s.csv 1 elasticity -1.000100010001 1e-9
+[ "$(sed -n 2p s.csv | cut -d, -f1)" = fuel.density_kg_per_l ] || fail "sorted by size"
+# a key at the edge of its range is perturbed one-sided
+run sensitivity "$C" "$V" --params converter.capacity_factor,driveline.axle_efficiency --set driveline.axle_efficiency=1 --format csv
+exit_is 0
+stdout_has "driveline.axle_efficiency,1,"
+stdout_has ",backward"
+# default list: the article's design levers, sorted; json and text forms
+run sensitivity "$C" "$V" --format json --jobs 2
+exit_is 0
+stdout_has '"parameter": "vehicle.mass_kg"'
+stdout_has '"parameter": "converter.capacity_factor"'
+run sensitivity "$C" "$V" --params vehicle.mass_kg
+exit_is 0
+stdout_has "elasticity"
+run sensitivity "$C" "$V" --params vehicle.nope
+exit_is 2
+run sensitivity "$C" "$V" --step 0
+exit_is 2
