@@ -16,6 +16,9 @@ LIB_SRC := src/err.c src/util.c src/num.c src/lineio.c src/csv.c src/ini.c \
            src/vehicle.c src/cycle.c src/roadload.c src/driveline.c \
            src/hydraulics.c src/auxiliaries.c src/sim.c src/report.c \
            src/vdi2198.c
+# SVG plots (docs/plots.md)
+LIB_SRC += src/stepcsv.c src/enginemap.c src/svg.c src/plot.c src/plotmap.c \
+           src/plotaudit.c
 LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
 HEADERS := $(wildcard include/*.h src/*.h src/*.def)
 

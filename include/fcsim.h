@@ -389,6 +389,111 @@ size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *step);
  * double ("null" for NaN/Inf).  Same return convention. */
 size_t fcsim_format_double(char *buf, size_t size, double x);
 
+/* ------------------------------------------------------------------ */
+/* Per-step CSV reader                                                  */
+/* ------------------------------------------------------------------ */
+
+/* Read a per-step CSV as written by fcsim_format_step_header and
+ * fcsim_format_step (columns in any order; '_' columns are comments) and
+ * call on_step once per row, in file order.  Required columns: time_s,
+ * speed_kmh, distance_m, gear, wheel_kw, turbine_rpm, turbine_torque_nm,
+ * engine_rpm, pump_torque_nm, hydraulic_kw, aux_kw, engine_torque_nm,
+ * engine_kw, fuel_g; missing optional ones read as 0 (mode: stop, flags:
+ * none).  time_s must increase strictly; at least one row.  Returns
+ * FCSIM_OK, FCSIM_EINPUT (err at PATH:LINE:COL), FCSIM_EIO, FCSIM_ENOMEM,
+ * FCSIM_ESTOPPED (on_step returned non-zero), FCSIM_EARG.  on_step may be
+ * NULL (validation only). */
+fcsim_status fcsim_steps_read(const char *path, fcsim_step_fn on_step,
+                              void *user, fcsim_error *err);
+
+/* The same from a buffer; `name` (may be NULL) is used in messages. */
+fcsim_status fcsim_steps_read_buffer(const char *data, size_t len,
+                                     const char *name, fcsim_step_fn on_step,
+                                     void *user, fcsim_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Engine map of a vehicle                                              */
+/* ------------------------------------------------------------------ */
+
+/* A copy of a vehicle's full-load curve and fuel map, evaluated as a run
+ * evaluates them (a bsfc map becomes a fuel-rate map with the 0 Nm idle
+ * row).  Independent of the vehicle once created.  FCSIM_OK, FCSIM_ENOMEM
+ * or FCSIM_EARG; free with fcsim_engine_map_free. */
+typedef struct fcsim_engine_map fcsim_engine_map;
+
+fcsim_status fcsim_engine_map_new(const fcsim_vehicle *vehicle,
+                                  fcsim_engine_map **out, fcsim_error *err);
+void fcsim_engine_map_free(fcsim_engine_map *map);
+
+/* Speeds covered by the fuel map or the full-load curve, and the highest
+ * torque of either. */
+void fcsim_engine_map_range(const fcsim_engine_map *map, double *rpm_lo,
+                            double *rpm_hi, double *nm_hi);
+
+/* The fuel map's own grid bounds (g/h grid, after conversion). */
+void fcsim_engine_map_fuel_range(const fcsim_engine_map *map, double *rpm_lo,
+                                 double *rpm_hi, double *nm_lo,
+                                 double *nm_hi);
+
+/* Number of full-load points; sets *rpm and *nm to point i when i is below
+ * that number. */
+size_t fcsim_engine_map_full_load_points(const fcsim_engine_map *map,
+                                         size_t i, double *rpm, double *nm);
+
+/* Full-load torque (Nm) at rpm; linear, clamped outside. */
+double fcsim_engine_map_full_load(const fcsim_engine_map *map, double rpm);
+
+/* Fuel rate (g/h) at (rpm, Nm); bilinear, clamped outside the grid (a run
+ * also caps the torque at full load and uses 0 g/h below 0 Nm). */
+double fcsim_engine_map_fuel(const fcsim_engine_map *map, double rpm,
+                             double nm);
+
+/* Specific consumption, g/kWh = fuel / (Nm * rpm * 2 pi / 60 / 1000);
+ * NaN when that power is not positive. */
+double fcsim_engine_map_bsfc(const fcsim_engine_map *map, double rpm,
+                             double nm);
+
+/* ------------------------------------------------------------------ */
+/* Plots (SVG)                                                          */
+/* ------------------------------------------------------------------ */
+
+/* Collects the steps of a run (or of a per-step CSV) and writes one
+ * self-contained SVG (docs/plots.md): (a) speed, (b) engine and turbine
+ * speed, (c) power split, (d) cumulative fuel over a shared time axis;
+ * with a vehicle also (e) the engine map (BSFC contours, full load, the
+ * time spent at each operating point); (f) the energy audit.  Memory is
+ * bounded whatever the number of steps: each series keeps the minimum and
+ * maximum of at most 1024 buckets of consecutive steps (at most 2048
+ * points per series); the operating points go into a 48 x 30 histogram.
+ * Same steps, same bytes: numbers are formatted without the locale. */
+typedef struct fcsim_plot fcsim_plot;
+
+/* A collector for the steps with from_s < time_s <= to_s (NaN: no limit;
+ * from_s < to_s otherwise).  vehicle may be NULL: no engine-map chart,
+ * fuel density 0.836 kg/L and heating value 42.8 MJ/kg; else its tables
+ * and fuel data are copied (it may be freed afterwards).  FCSIM_OK,
+ * FCSIM_ENOMEM, FCSIM_EARG (bad window).  Free with fcsim_plot_free. */
+fcsim_status fcsim_plot_new(const fcsim_vehicle *vehicle, double from_s,
+                            double to_s, fcsim_plot **out, fcsim_error *err);
+
+/* Add one step (an fcsim_step_fn: pass the plot as `user`).  Always
+ * returns 0.  Steps whose time does not increase are ignored.  A step's
+ * duration is the time since the previous step; the first step's is the
+ * second's (1 s when there is only one). */
+int fcsim_plot_step(void *plot, const fcsim_step *step);
+
+/* Write the SVG through `emit`.  title: plain text for the heading (may be
+ * NULL).  summary: the run's summary (the same steps without a window)
+ * for the heading's totals and the energy audit, or NULL to integrate
+ * them from the steps.  FCSIM_OK, FCSIM_EINPUT (no step in the window),
+ * FCSIM_ENOMEM, FCSIM_ESTOPPED (emit returned non-zero), FCSIM_EARG. */
+fcsim_status fcsim_plot_write(fcsim_plot *plot, const char *title,
+                              const fcsim_summary *summary,
+                              fcsim_emit_fn emit, void *user,
+                              fcsim_error *err);
+
+void fcsim_plot_free(fcsim_plot *plot);
+
 #ifdef __cplusplus
 }
 #endif
