@@ -84,6 +84,8 @@ static void print_help(void)
         "overspeed, traction\n"
         "                              in neutral, lift flow limited) are "
         "errors: exit 4\n"
+        "      --plot FILE.svg         write the charts of the run (docs/plots.md)"
+        "\n"
         "  -h, --help                  show this help and the vehicle.ini "
         "keys\n"
         "  -V, --version               show the version\n"
@@ -92,8 +94,11 @@ static void print_help(void)
         "output\n"
         "error (message 'PATH:LINE:COL: ...' on stderr, no output file); 4 "
         "infeasible\n"
-        "intervals under --strict.\n",
-        prog);
+        "intervals under --strict.\n"
+        "\n"
+        "Other commands: %s plot STEPS.csv (charts from a per-step CSV), %s "
+        "cycle vdi2198\n",
+        prog, prog, prog);
     print_keys(stdout);
 }
 
@@ -111,6 +116,7 @@ typedef struct options {
     int expect;
     double expect_lph, expect_pct;
     const char *cycle, *vehicle;
+    const char *plot;   /* --plot FILE.svg, or NULL */
 } options;
 
 /* Parse "X[:PCT]"; 0 or -1. */
@@ -151,6 +157,7 @@ static int parse_options(int argc, char **argv, options *o, int *done)
         {"strict", no_argument, NULL, 'S'},
         {"help", no_argument, NULL, 'h'},
         {"version", no_argument, NULL, 'V'},
+        {"plot", required_argument, NULL, 'P'},
         {NULL, 0, NULL, 0}};
     int c;
     *done = 0;
@@ -190,6 +197,12 @@ static int parse_options(int argc, char **argv, options *o, int *done)
             o->expect = 1;
             break;
         case 'S': o->strict = 1; break;
+        case 'P':
+            if (strcmp(optarg, "-") == 0)
+                return usage_error("--plot '%s': give an SVG file name",
+                                   optarg);
+            o->plot = optarg;
+            break;
         case 'h': print_help(); *done = 1; return EXIT_OK;
         case 'V': printf("fcsim %s\n", FCSIM_VERSION); *done = 1; return EXIT_OK;
         case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
@@ -203,6 +216,9 @@ static int parse_options(int argc, char **argv, options *o, int *done)
                                        "and VEHICLE.ini");
     o->cycle = argv[optind];
     o->vehicle = argv[optind + 1];
+    if (o->plot && o->steps && strcmp(o->plot, o->steps) == 0)
+        return usage_error("--plot '%s' is also the --steps file; give two "
+                           "names", o->plot);
     return EXIT_OK;
 }
 
@@ -216,6 +232,8 @@ typedef struct outfile {
     FILE *f;
     int failed;          /* a write failed */
     int saved_errno;
+    const char *what;    /* for messages: "the per-step CSV", "the SVG" */
+    const char *opt;     /* the option that names the file */
 } outfile;
 
 /* Same file (device and inode) as an existing path? */
@@ -226,42 +244,53 @@ static int same_file(const struct stat *a, const char *path)
            a->st_ino == b.st_ino;
 }
 
-/* Refuse a target that is one of the inputs; 0 or -1 (message printed). */
-static int check_not_input(const char *target, const char *cycle,
-                           const fcsim_vehicle *v)
+/* Refuse a target (`what`, named by option `opt`) that is the input file
+ * `in0` (`in0_what`) or a file of v (may be NULL); 0 or -1 (printed). */
+static int check_not_input_as(const char *target, const char *in0,
+                              const char *in0_what, const fcsim_vehicle *v,
+                              const char *what, const char *opt)
 {
     struct stat st;
     size_t i;
     const char *in;
     if (stat(target, &st) != 0)
         return 0;
-    if (same_file(&st, cycle)) {
-        fprintf(stderr, "%s: refusing to write the per-step CSV over the "
-                        "cycle file; choose another --steps path\n", target);
+    if (same_file(&st, in0)) {
+        fprintf(stderr, "%s: refusing to write %s over the %s; choose "
+                        "another %s path\n", target, what, in0_what, opt);
         return -1;
     }
-    for (i = 0; (in = fcsim_vehicle_file(v, i)) != NULL; i++)
+    for (i = 0; v && (in = fcsim_vehicle_file(v, i)) != NULL; i++)
         if (same_file(&st, in)) {
-            fprintf(stderr, "%s: refusing to write the per-step CSV over the "
-                            "input file %s; choose another --steps path\n",
-                    target, in);
+            fprintf(stderr, "%s: refusing to write %s over the input file %s; "
+                            "choose another %s path\n", target, what, in, opt);
             return -1;
         }
     return 0;
 }
 
-/* Open the output; 0 or -1 (message printed). */
-static int out_open(outfile *o, const char *target)
+static int check_not_input(const char *target, const char *cycle,
+                           const fcsim_vehicle *v)
+{
+    return check_not_input_as(target, cycle, "cycle file", v,
+                              "the per-step CSV", "--steps");
+}
+
+/* Open the output (`what`, named by option `opt`); 0 or -1 (printed). */
+static int out_open_as(outfile *o, const char *target, const char *what,
+                       const char *opt)
 {
     struct stat st;
     memset(o, 0, sizeof *o);
+    o->what = what;
+    o->opt = opt;
     o->target = strcmp(target, "-") == 0 ? NULL : target;
     if (!o->target) {
         o->f = tmpfile();
     } else if (stat(target, &st) == 0 && !S_ISREG(st.st_mode)) {
         if (S_ISDIR(st.st_mode)) {
-            fprintf(stderr, "%s: is a folder; give a file name for --steps\n",
-                    target);
+            fprintf(stderr, "%s: is a folder; give a file name for %s\n",
+                    target, o->opt);
             return -1;
         }
         o->f = fopen(target, "w"); /* a device or FIFO: write in place */
@@ -285,8 +314,8 @@ static int out_open(outfile *o, const char *target)
         }
     }
     if (!o->f) {
-        fprintf(stderr, "%s: cannot write the per-step CSV: %s\n",
-                o->target ? o->target : "stdout", strerror(errno));
+        fprintf(stderr, "%s: cannot write %s: %s\n",
+                o->target ? o->target : "stdout", o->what, strerror(errno));
         if (o->tmp) {
             unlink(o->tmp);
             free(o->tmp);
@@ -296,6 +325,11 @@ static int out_open(outfile *o, const char *target)
     }
     setvbuf(o->f, NULL, _IOFBF, 1 << 20);
     return 0;
+}
+
+static int out_open(outfile *o, const char *target)
+{
+    return out_open_as(o, target, "the per-step CSV", "--steps");
 }
 
 static void out_write(outfile *o, const char *s, size_t n)
@@ -351,7 +385,7 @@ static int out_commit(outfile *o)
         o->saved_errno = errno;
     }
     if (o->failed) {
-        fprintf(stderr, "%s: cannot write the per-step CSV: %s\n", name,
+        fprintf(stderr, "%s: cannot write %s: %s\n", name, o->what,
                 strerror(o->saved_errno));
         out_discard(o);
         return -1;
@@ -373,6 +407,51 @@ static int on_step(void *user, const fcsim_step *s)
 /* ------------------------------------------------------------------ */
 /* The run                                                              */
 /* ------------------------------------------------------------------ */
+
+/* Where a run's steps go: the per-step CSV and/or a plot. */
+typedef struct run_out {
+    outfile *steps;
+    fcsim_plot *plot;
+} run_out;
+
+static int on_run_step(void *user, const fcsim_step *s)
+{
+    run_out *r = user;
+    if (r->plot)
+        fcsim_plot_step(r->plot, s);
+    return r->steps ? on_step(r->steps, s) : 0;
+}
+
+static int emit_out(void *user, const char *text, size_t len);
+
+/* Format a finished plot into its open output; 0, or -1 (printed; the
+ * output is discarded unless a write failed, which out_commit reports). */
+static int plot_to(outfile *out, fcsim_plot *plot, const char *title,
+                   const char *source, const fcsim_summary *s)
+{
+    fcsim_error err;
+    if (fcsim_plot_write(plot, title, s, emit_out, out, &err) == FCSIM_OK ||
+        err.status == FCSIM_ESTOPPED)
+        return 0;
+    fprintf(stderr, "%s: %s\n", source, err.message);
+    out_discard(out);
+    return -1;
+}
+
+/* Collector and output for --plot; 0 or -1 (printed). */
+static int plot_open(const options *o, const fcsim_vehicle *v,
+                     fcsim_plot **plot, outfile *out)
+{
+    fcsim_error err;
+    if (check_not_input_as(o->plot, o->cycle, "cycle file", v, "the SVG",
+                           "--plot") < 0)
+        return -1;
+    if (fcsim_plot_new(v, NAN, NAN, plot, &err) != FCSIM_OK) {
+        report_error(&err);
+        return -1;
+    }
+    return out_open_as(out, o->plot, "the SVG", "--plot");
+}
 
 static int print_summary(const options *o, const fcsim_summary *s)
 {
@@ -424,9 +503,11 @@ static int simulate(const options *o)
     fcsim_error err;
     fcsim_vehicle *v = NULL;
     fcsim_summary s;
-    outfile out;
+    outfile out, pout;
+    fcsim_plot *plot = NULL;
+    run_out ro = {NULL, NULL};
     size_t i;
-    int code = EXIT_INPUT, have_out = 0;
+    int code = EXIT_INPUT, have_out = 0, have_plot = 0;
     if (fcsim_vehicle_load(o->vehicle, &v, &err) != FCSIM_OK)
         return report_error(&err);
     for (i = 0; i < o->nsets; i++)
@@ -449,9 +530,16 @@ static int simulate(const options *o)
             size_t n = fcsim_format_step_header(head, sizeof head);
             out_write(&out, head, n);
         }
+        ro.steps = &out;
     }
-    if (fcsim_run_file(v, o->cycle, have_out ? on_step : NULL,
-                       have_out ? &out : NULL, &s, &err) != FCSIM_OK) {
+    if (o->plot) {
+        if (plot_open(o, v, &plot, &pout) < 0)
+            goto done;
+        have_plot = 1;
+        ro.plot = plot;
+    }
+    if (fcsim_run_file(v, o->cycle, have_out || have_plot ? on_run_step : NULL,
+                       &ro, &s, &err) != FCSIM_OK) {
         if (err.status == FCSIM_ESTOPPED)
             fprintf(stderr, "%s: cannot write the per-step CSV: %s\n",
                     o->steps, strerror(out.saved_errno));
@@ -459,9 +547,22 @@ static int simulate(const options *o)
             report_error(&err);
         goto done;
     }
+    if (have_plot) {
+        char title[2 * FCSIM_PATH_MAX + 32];
+        snprintf(title, sizeof title, "fcsim: %s on %s", o->cycle, o->vehicle);
+        if (plot_to(&pout, plot, title, o->plot, &s) < 0) {
+            have_plot = 0;
+            goto done;
+        }
+    }
     if (have_out) {
         have_out = 0;
         if (out_commit(&out) < 0)
+            goto done;
+    }
+    if (have_plot) {
+        have_plot = 0;
+        if (out_commit(&pout) < 0)
             goto done;
     }
     if (print_summary(o, &s) < 0) {
@@ -473,6 +574,9 @@ static int simulate(const options *o)
 done:
     if (have_out)
         out_discard(&out);
+    if (have_plot)
+        out_discard(&pout);
+    fcsim_plot_free(plot);
     fcsim_vehicle_free(v);
     return code;
 }
@@ -584,12 +688,133 @@ done:
     return code;
 }
 
+/* ------------------------------------------------------------------ */
+/* fcsim plot                                                           */
+/* ------------------------------------------------------------------ */
+
+static void print_plot_help(void)
+{
+    printf("Usage: %s plot STEPS.csv [-o FILE.svg] [--from S] [--to S] "
+           "[--vehicle VEHICLE.ini]\n"
+           "Charts of a per-step CSV (written with %s CYCLE VEHICLE -o "
+           "STEPS.csv) as one SVG:\n"
+           "speed, engine/turbine speed, power split, cumulative fuel, the "
+           "energy audit,\n"
+           "and with --vehicle the engine map (docs/plots.md).\n\n"
+           "  -o, --output FILE     the SVG ('-' = stdout, the default)\n"
+           "      --from S          only steps with time_s > S\n"
+           "      --to S            only steps with time_s <= S\n"
+           "      --vehicle FILE    vehicle.ini: engine map, fuel density and "
+           "heating value\n"
+           "  -h, --help            this help\n",
+           prog, prog);
+}
+
+typedef struct plot_opts {
+    const char *output, *vehicle, *steps;
+    double from, to;
+} plot_opts;
+
+/* A --from/--to value; 0 or -1. */
+static int parse_time(const char *s, double *x)
+{
+    char *end;
+    errno = 0;
+    *x = strtod(s, &end);
+    return end != s && *end == '\0' && !errno && isfinite(*x) ? 0 : -1;
+}
+
+/* Parse `fcsim plot` arguments; EXIT_OK (done set after --help) or a code. */
+static int parse_plot(int argc, char **argv, plot_opts *po, int *done)
+{
+    static const struct option longs[] = {
+        {"output", required_argument, NULL, 'o'},
+        {"from", required_argument, NULL, 'F'},
+        {"to", required_argument, NULL, 'T'},
+        {"vehicle", required_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    int c;
+    *done = 0;
+    memset(po, 0, sizeof *po);
+    po->output = "-";
+    po->from = po->to = NAN;
+    opterr = 0;
+    optind = 2;
+    while ((c = getopt_long(argc, argv, ":o:h", longs, NULL)) != -1) {
+        switch (c) {
+        case 'o': po->output = optarg; break;
+        case 'v': po->vehicle = optarg; break;
+        case 'F':
+        case 'T':
+            if (parse_time(optarg, c == 'F' ? &po->from : &po->to) < 0)
+                return usage_error("'%s': expected a time in seconds", optarg);
+            break;
+        case 'h': print_plot_help(); *done = 1; return EXIT_OK;
+        case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
+        default: return usage_error("unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (argc - optind != 1)
+        return usage_error("%s", "fcsim plot: expected one STEPS.csv "
+                                 "(fcsim plot --help)");
+    po->steps = argv[optind];
+    if (!(isnan(po->from) || isnan(po->to) || po->from < po->to))
+        return usage_error("%s", "--from must be below --to");
+    return EXIT_OK;
+}
+
+/* Read the steps and write the SVG; an exit code. */
+static int plot_file(const plot_opts *po, const fcsim_vehicle *v)
+{
+    fcsim_error err;
+    fcsim_plot *plot = NULL;
+    outfile out;
+    char title[2 * FCSIM_PATH_MAX + 32];
+    int code = EXIT_INPUT;
+    if (fcsim_plot_new(v, po->from, po->to, &plot, &err) != FCSIM_OK)
+        return report_error(&err);
+    if (fcsim_steps_read(po->steps, fcsim_plot_step, plot, &err) != FCSIM_OK) {
+        code = report_error(&err);
+        goto done;
+    }
+    if ((strcmp(po->output, "-") != 0 &&
+         check_not_input_as(po->output, po->steps, "per-step CSV", v,
+                            "the SVG", "-o") < 0) ||
+        out_open_as(&out, po->output, "the SVG", "-o") < 0)
+        goto done;
+    snprintf(title, sizeof title, "fcsim plot: %s%s%s", po->steps,
+             v ? " with " : "", v ? po->vehicle : "");
+    if (plot_to(&out, plot, title, po->steps, NULL) == 0)
+        code = out_commit(&out) < 0 ? EXIT_INPUT : EXIT_OK;
+done:
+    fcsim_plot_free(plot);
+    return code;
+}
+
+static int cmd_plot(int argc, char **argv)
+{
+    plot_opts po;
+    fcsim_error err;
+    fcsim_vehicle *v = NULL;
+    int done, code = parse_plot(argc, argv, &po, &done);
+    if (code != EXIT_OK || done)
+        return code;
+    if (po.vehicle && fcsim_vehicle_load(po.vehicle, &v, &err) != FCSIM_OK)
+        return report_error(&err);
+    code = plot_file(&po, v);
+    fcsim_vehicle_free(v);
+    return code;
+}
+
 int main(int argc, char **argv)
 {
     options o;
     int done, code;
     if (argc >= 2 && strcmp(argv[1], "cycle") == 0)
         return cmd_cycle(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "plot") == 0)
+        return cmd_plot(argc, argv);
     code = parse_options(argc, argv, &o, &done);
     if (code == EXIT_OK && !done)
         code = simulate(&o);
