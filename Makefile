@@ -76,3 +76,10 @@ install: all
 	install -m 755 $(BUILD)/fcsim $(DESTDIR)$(PREFIX)/bin/fcsim
 	install -m 644 $(BUILD)/libfcsim.a $(DESTDIR)$(PREFIX)/lib/libfcsim.a
 	install -m 644 include/fcsim.h $(DESTDIR)$(PREFIX)/include/fcsim.h
+
+# XML well-formedness checker used by the plot cases (tests/tools).
+$(BUILD)/xmlcheck: tests/tools/xmlcheck_main.c $(BUILD)/obj/test_xmlcheck.o
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) -Itests/unit $^ -o $@
+
+test: $(BUILD)/xmlcheck

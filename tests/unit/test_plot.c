@@ -1,0 +1,549 @@
+/* test_plot.c -- SVG plots: number formatting, ticks, the axis transform,
+ * escaping, the XML checker, the per-step CSV reader, the engine map,
+ * and whole plots (well-formed, deterministic, extremes drawn where the
+ * data puts them, bounded memory, integrals equal to the run's audit). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "fcsim.h"
+#include "plot.h"
+#include "svg.h"
+#include "xmlcheck.h"
+
+#define PI 3.14159265358979323846
+#define REF_CYCLE "cycles/vdi2198.csv"
+#define REF_VEHICLE "data/tmsn-alf-3500/vehicle.ini"
+
+/* A growing output buffer for emit callbacks. */
+typedef struct membuf {
+    char *data;
+    size_t len, cap;
+    int fail_after; /* > 0: emit fails once len exceeds it */
+} membuf;
+
+static int mem_emit(void *user, const char *text, size_t len)
+{
+    membuf *m = user;
+    if (m->fail_after > 0 && m->len > (size_t)m->fail_after)
+        return 1;
+    if (m->len + len + 1 > m->cap) {
+        size_t cap = (m->len + len + 1) * 2;
+        char *d = realloc(m->data, cap);
+        if (!d)
+            return 1;
+        m->data = d;
+        m->cap = cap;
+    }
+    memcpy(m->data + m->len, text, len);
+    m->len += len;
+    m->data[m->len] = '\0';
+    return 0;
+}
+
+static const char *put(const char *fmt, double v)
+{
+    static membuf m;
+    svg s;
+    m.len = 0;
+    svg_init(&s, mem_emit, &m);
+    svg_put(&s, fmt, v);
+    svg_finish(&s);
+    return m.data ? m.data : "";
+}
+
+TEST(svg_fixed_rounds_without_locale_or_negative_zero)
+{
+    char b[32];
+    CHECK_STR(put("%f", 1.005), "1.00"); /* the binary value is below */
+    CHECK_STR(put("%f", 2.675), "2.68"); /* x*100 rounds up to 267.5 */
+    CHECK_STR(put("%f", 0.125), "0.13");
+    CHECK_STR(put("%f", -0.001), "0.00");
+    CHECK_STR(put("%f", -0.0), "0.00");
+    CHECK_STR(put("%f", -12.345), "-12.35");
+    CHECK_STR(put("%1", 99.96), "100.0");
+    CHECK_STR(put("%3", 0.0005), "0.001");
+    CHECK_STR(put("%f", NAN), "0.00");
+    CHECK_STR(put("%f", 1e300), "1000000000000.00");
+    b[svg_fixed(b, 0.05, 2)] = '\0';
+    CHECK_STR(b, "0.05");
+    b[svg_fixed(b, 7.0, 0)] = '\0';
+    CHECK_STR(b, "7");
+    b[svg_fixed(b, 3.14159, 4)] = '\0';
+    CHECK_STR(b, "3.1416");
+}
+
+/* A 1-2-5 step? */
+static int is_nice(double step)
+{
+    double m = step / pow(10, floor(log10(step) + 1e-12));
+    return fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9;
+}
+
+TEST(svg_ticks_are_nice_and_cover_the_range)
+{
+    double lo = 0, hi = 3600, step;
+    long k0, k1, i;
+    int dec = svg_ticks(&lo, &hi, 9, 0, &step, &k0, &k1);
+    CHECK(step == 500 && k0 == 0 && k1 == 7 && dec == 0);
+    CHECK(lo == 0 && hi == 3600);
+    lo = 0.37;
+    hi = 0.52;
+    dec = svg_ticks(&lo, &hi, 5, 1, &step, &k0, &k1);
+    CHECK_REL(step, 0.05, 1e-12);
+    CHECK(dec == 2);
+    CHECK_REL(lo, 0.35, 1e-12);
+    CHECK_REL(hi, 0.55, 1e-12);
+    lo = hi = 5; /* degenerate: widened */
+    svg_ticks(&lo, &hi, 5, 1, &step, &k0, &k1);
+    CHECK(lo < 5 && hi > 5);
+    /* many ranges: nice steps, the extended axis covers the data, about
+     * `target` intervals */
+    srand(7);
+    for (i = 0; i < 2000; i++) {
+        double a = (rand() / (double)RAND_MAX - 0.5) * pow(10, rand() % 9 - 3);
+        double b = a + (rand() / (double)RAND_MAX + 1e-3) * pow(10, rand() % 9 - 3);
+        double l = a, h = b;
+        long n;
+        svg_ticks(&l, &h, 6, 1, &step, &k0, &k1);
+        n = k1 - k0;
+        CHECK(is_nice(step));
+        CHECK(l <= a + 1e-9 * step && h >= b - 1e-9 * step);
+        CHECK(n >= 2 && n <= 16);
+        CHECK(fabs(l - (double)k0 * step) <= 1e-9 * step);
+    }
+}
+
+TEST(svg_axis_maps_and_unmaps)
+{
+    svg_axis a = {0, 12, 212, 92}; /* y axis: pixels grow downwards */
+    CHECK(svg_map(&a, 0) == 212);
+    CHECK(svg_map(&a, 12) == 92);
+    CHECK_REL(svg_map(&a, 6), 152, 1e-15);
+    CHECK_REL(svg_unmap(&a, svg_map(&a, 3.7)), 3.7, 1e-14);
+    CHECK_REL(svg_unmap(&a, 100), 11.2, 1e-14);
+}
+
+TEST(svg_text_is_escaped_and_valid_utf8)
+{
+    static membuf m;
+    svg s;
+    m.len = 0;
+    svg_init(&s, mem_emit, &m);
+    svg_put(&s, "<t a=\"%t\">%t</t>", "x\"y'<&>", "a\xff" "b\x01" "c\xC3\xA9\xE2\x80\x93");
+    CHECK(svg_finish(&s) == 0);
+    CHECK_STR(m.data, "<t a=\"x&quot;y&apos;&lt;&amp;&gt;\">a?b?c\xC3\xA9\xE2\x80\x93</t>");
+    CHECK(xml_check(m.data, m.len, NULL, 0) == 0);
+    free(m.data);
+    m.data = NULL;
+    m.cap = 0;
+}
+
+static int xml_ok(const char *doc) { return xml_check(doc, strlen(doc), NULL, 0) == 0; }
+
+static const char *xml_err(const char *doc)
+{
+    static char msg[200];
+    return xml_check(doc, strlen(doc), msg, sizeof msg) == 0 ? "" : msg;
+}
+
+TEST(xmlcheck_accepts_and_rejects)
+{
+    CHECK(xml_ok("<?xml version=\"1.0\"?>\n<a x='1' y=\"&lt;&#65;&#x42;\">t &amp; "
+                 "u<!-- c --><b/><![CDATA[<&]]></a>\n"));
+    CHECK(xml_ok("<svg xmlns=\"http://www.w3.org/2000/svg\"><g><text>\xC3\xA9"
+                 "</text></g></svg>"));
+    CHECK_HAS(xml_err("<a><b></a></b>"), "1:7: end tag does not match");
+    CHECK_HAS(xml_err("<a x=1/>"), "without quotes");
+    CHECK_HAS(xml_err("<a x=\"1\" x=\"2\"/>"), "duplicate attribute");
+    CHECK_HAS(xml_err("<a x=\"1\"y=\"2\"/>"), "separated by white space");
+    CHECK_HAS(xml_err("<a>&nbsp;</a>"), "'&' that does not start");
+    CHECK_HAS(xml_err("<a>a & b</a>"), "'&' that does not start");
+    CHECK_HAS(xml_err("<a x=\"<\"/>"), "'<' inside an attribute");
+    CHECK_HAS(xml_err("<a/><b/>"), "a second root element");
+    CHECK_HAS(xml_err("<a/>x"), "text outside the root");
+    CHECK_HAS(xml_err("<a>"), "not closed");
+    CHECK_HAS(xml_err("</a>"), "end tag without a start tag");
+    CHECK_HAS(xml_err(""), "no root element");
+    CHECK_HAS(xml_err("<a>\xff</a>"), "invalid UTF-8");
+    CHECK_HAS(xml_err("<a>\xC0\x80</a>"), "invalid UTF-8");
+    CHECK_HAS(xml_err("<a>\x01</a>"), "control character");
+    CHECK_HAS(xml_err("<a><!-- a -- b --></a>"), "'--' inside a comment");
+    CHECK_HAS(xml_err("<a>&#0;</a>"), "bad character reference");
+    CHECK_HAS(xml_err("<a>]]></a>"), "']]>' in text");
+    CHECK_HAS(xml_err("<a/>\n<?xml version=\"1.0\"?>"), "2:1: the XML declaration");
+    CHECK_HAS(xml_err("<!DOCTYPE a><a/>"), "DOCTYPE");
+    CHECK_HAS(xml_err("<1a/>"), "bad element name");
+}
+
+/* ------------------------------------------------------------------ */
+/* Per-step CSV                                                         */
+/* ------------------------------------------------------------------ */
+
+typedef struct steps {
+    fcsim_step *s;
+    size_t n, cap;
+} steps;
+
+static int keep_step(void *user, const fcsim_step *st)
+{
+    steps *k = user;
+    if (k->n == k->cap) {
+        size_t cap = k->cap ? 2 * k->cap : 256;
+        fcsim_step *p = realloc(k->s, cap * sizeof *p);
+        if (!p)
+            return 1;
+        k->s = p;
+        k->cap = cap;
+    }
+    k->s[k->n++] = *st;
+    return 0;
+}
+
+/* The reference run's steps, in memory. */
+static int reference_steps(steps *k, fcsim_summary *sum)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    int rc;
+    memset(k, 0, sizeof *k);
+    if (fcsim_vehicle_load(REF_VEHICLE, &v, &err) != FCSIM_OK)
+        return -1;
+    rc = fcsim_run_file(v, REF_CYCLE, keep_step, k, sum, &err) == FCSIM_OK ? 0 : -1;
+    fcsim_vehicle_free(v);
+    return rc;
+}
+
+TEST(steps_csv_reads_back_what_fcsim_writes)
+{
+    steps a, b;
+    fcsim_summary sum;
+    membuf m = {NULL, 0, 0, 0};
+    fcsim_error err;
+    char line[1024];
+    size_t i, n;
+    CHECK(reference_steps(&a, &sum) == 0);
+    n = fcsim_format_step_header(line, sizeof line);
+    mem_emit(&m, line, n);
+    for (i = 0; i < a.n; i++) {
+        n = fcsim_format_step(line, sizeof line, &a.s[i]);
+        mem_emit(&m, line, n);
+    }
+    memset(&b, 0, sizeof b);
+    CHECK(fcsim_steps_read_buffer(m.data, m.len, "s.csv", keep_step, &b, &err) == FCSIM_OK);
+    CHECK(b.n == a.n && a.n == 14400);
+    for (i = 0; i < a.n && i < b.n; i++) {
+        const fcsim_step *x = &a.s[i], *y = &b.s[i];
+        CHECK(fabs(x->time_s - y->time_s) <= 5e-4);
+        CHECK(fabs(x->engine_rpm - y->engine_rpm) <= 5e-3);
+        CHECK(fabs(x->fuel_g - y->fuel_g) <= 5e-6);
+        CHECK(fabs(x->engine_kw - y->engine_kw) <= 5e-5);
+        CHECK(x->gear == y->gear && x->mode == y->mode && x->flags == y->flags);
+        if (check_failures)
+            break;
+    }
+    free(a.s);
+    free(b.s);
+    free(m.data);
+}
+
+static const char *steps_err(const char *text)
+{
+    static fcsim_error err;
+    if (fcsim_steps_read_buffer(text, strlen(text), "s.csv", NULL, NULL, &err) == FCSIM_OK)
+        return "";
+    return err.text;
+}
+
+#define STEP_HEAD "time_s,speed_kmh,distance_m,gear,wheel_kw,turbine_rpm,turbine_torque_nm," \
+                  "engine_rpm,pump_torque_nm,hydraulic_kw,aux_kw,engine_torque_nm,engine_kw,fuel_g"
+
+TEST(steps_csv_errors_are_located)
+{
+    CHECK_STR(steps_err(STEP_HEAD "\n1,0,0,N,0,0,0,800,0,0,1,10,0.8,0.1\n"), "");
+    CHECK_HAS(steps_err(STEP_HEAD "\n1,0,0,N,0,0,0,x,0,0,1,10,0.8,0.1\n"),
+              "s.csv:2:15: engine_rpm value 'x' is not a decimal number");
+    CHECK_HAS(steps_err(STEP_HEAD "\n1,0,0,Q,0,0,0,800,0,0,1,10,0.8,0.1\n"),
+              "s.csv:2:7: gear 'Q' is not F, R or N");
+    CHECK_HAS(steps_err(STEP_HEAD "\n2,0,0,N,0,0,0,800,0,0,1,10,0.8,0.1\n"
+                                  "2,0,0,N,0,0,0,800,0,0,1,10,0.8,0.1\n"),
+              "s.csv:3:1: time_s 2 does not increase (line 2 has 2)");
+    CHECK_HAS(steps_err(STEP_HEAD "\n1,0,0,N,0,0,0,800,0,0,1,10,0.8\n"),
+              "s.csv:2:31: 13 fields but the header has 14 columns");
+    CHECK_HAS(steps_err("time_s,speed_kmh\n1,0\n"),
+              "s.csv:1: the header has no 'distance_m' column");
+    CHECK_HAS(steps_err(STEP_HEAD ",fuel_gg\n"), "unknown column 'fuel_gg'");
+    CHECK_HAS(steps_err(STEP_HEAD ",flags\n1,0,0,N,0,0,0,800,0,0,1,10,0.8,0.1,over\n"),
+              "s.csv:2:36: flags 'over' is not a '|' list");
+    CHECK_HAS(steps_err(STEP_HEAD "\n"), "s.csv:1: the per-step file has a header but no rows");
+    CHECK_HAS(steps_err(""), "s.csv: empty per-step file");
+}
+
+/* ------------------------------------------------------------------ */
+/* Engine map                                                           */
+/* ------------------------------------------------------------------ */
+
+TEST(engine_map_evaluates_the_tables)
+{
+    fcsim_vehicle *v = NULL;
+    fcsim_engine_map *m = NULL;
+    fcsim_error err;
+    double lo, hi, top, n, t;
+    CHECK(fcsim_vehicle_load("tests/fixtures/simple.ini", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_engine_map_new(v, &m, &err) == FCSIM_OK);
+    fcsim_vehicle_free(v); /* the map keeps its own copy */
+    if (!m)
+        return;
+    /* fm_bilinear: fuel = 200 + 0.2 n + 20 T g/h; fl_flat: 300 Nm */
+    CHECK_REL(fcsim_engine_map_fuel(m, 2000, 100), 2600, 1e-14);
+    CHECK_REL(fcsim_engine_map_bsfc(m, 2000, 100),
+              2600 / (100 * 2000 * 2 * PI / 60 / 1000), 1e-14);
+    CHECK(isnan(fcsim_engine_map_bsfc(m, 2000, 0)));
+    CHECK(fcsim_engine_map_full_load(m, 1234) == 300);
+    fcsim_engine_map_range(m, &lo, &hi, &top);
+    CHECK(lo == 500 && hi == 3000 && top == 300);
+    CHECK(fcsim_engine_map_full_load_points(m, 1, &n, &t) == 2);
+    CHECK(n == 3000 && t == 300);
+    fcsim_engine_map_free(m);
+    /* a bsfc-free reference map: the chart's minimum is the article's */
+    CHECK(fcsim_vehicle_load(REF_VEHICLE, &v, &err) == FCSIM_OK);
+    CHECK(fcsim_engine_map_new(v, &m, &err) == FCSIM_OK);
+    if (m)
+        CHECK(fcsim_engine_map_bsfc(m, 1500, 150) > 200);
+    fcsim_engine_map_free(m);
+    fcsim_vehicle_free(v);
+}
+
+/* ------------------------------------------------------------------ */
+/* Whole plots                                                          */
+/* ------------------------------------------------------------------ */
+
+/* A plot of `k` written into m; FCSIM_OK or the write status. */
+static fcsim_status plot_steps(const steps *k, const fcsim_vehicle *v, double from,
+                               double to, const fcsim_summary *sum, membuf *m,
+                               fcsim_plot **keep)
+{
+    fcsim_plot *p = NULL;
+    fcsim_error err;
+    fcsim_status st;
+    size_t i;
+    if (fcsim_plot_new(v, from, to, &p, &err) != FCSIM_OK)
+        return FCSIM_EARG;
+    for (i = 0; i < k->n; i++)
+        fcsim_plot_step(p, &k->s[i]);
+    st = fcsim_plot_write(p, "t<&>", sum, mem_emit, m, &err);
+    if (keep)
+        *keep = p;
+    else
+        fcsim_plot_free(p);
+    return st;
+}
+
+TEST(plot_is_well_formed_and_deterministic)
+{
+    steps k;
+    fcsim_summary sum;
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    membuf a = {NULL, 0, 0, 0}, b = {NULL, 0, 0, 0}, c = {NULL, 0, 0, 0};
+    char msg[200];
+    CHECK(reference_steps(&k, &sum) == 0);
+    CHECK(fcsim_vehicle_load(REF_VEHICLE, &v, &err) == FCSIM_OK);
+    CHECK(plot_steps(&k, v, NAN, NAN, &sum, &a, NULL) == FCSIM_OK);
+    CHECK(plot_steps(&k, v, NAN, NAN, &sum, &b, NULL) == FCSIM_OK);
+    CHECK(a.len == b.len && a.len > 0 && memcmp(a.data, b.data, a.len) == 0);
+    CHECK(xml_check(a.data, a.len, msg, sizeof msg) == 0);
+    CHECK_HAS(a.data, "<title>t&lt;&amp;&gt;</title>");
+    CHECK_HAS(a.data, "id=\"engine-map\"");
+    CHECK_HAS(a.data, "id=\"energy-audit\"");
+    CHECK_HAS(a.data, "3.240 km, 2.883 L, 2.883 L/h");
+    CHECK(strstr(a.data, "<script") == NULL && strstr(a.data, "href") == NULL);
+    /* without a vehicle: no engine map, a window, still well-formed */
+    CHECK(plot_steps(&k, NULL, 0, 60, NULL, &c, NULL) == FCSIM_OK);
+    CHECK(xml_check(c.data, c.len, msg, sizeof msg) == 0);
+    CHECK(strstr(c.data, "id=\"engine-map\"") == NULL);
+    CHECK_HAS(c.data, "0.0\xE2\x80\x93" "60.0 s: 0.054 km");
+    /* an emit that fails: FCSIM_ESTOPPED */
+    c.len = 0;
+    c.fail_after = 1000;
+    CHECK(plot_steps(&k, NULL, NAN, NAN, NULL, &c, NULL) == FCSIM_ESTOPPED);
+    /* an empty window: FCSIM_EINPUT, nothing written */
+    c.len = 0;
+    c.fail_after = 0;
+    CHECK(plot_steps(&k, NULL, 5000, 6000, NULL, &c, NULL) == FCSIM_EINPUT);
+    CHECK(c.len == 0);
+    free(a.data);
+    free(b.data);
+    free(c.data);
+    free(k.s);
+    fcsim_vehicle_free(v);
+}
+
+/* The points of the polyline of series k in the SVG. */
+static size_t polyline_points(const char *svgtext, int k, double *x, double *y,
+                              size_t max)
+{
+    char key[64];
+    const char *p;
+    size_t n = 0;
+    snprintf(key, sizeof key, "class=\"series s%d\"", k);
+    p = strstr(svgtext, key);
+    if (!p || !(p = strstr(p, "points=\"")))
+        return 0;
+    p += 8;
+    while (*p != '"' && n < max) {
+        char *end;
+        x[n] = strtod(p, &end);
+        if (*end != ',')
+            break;
+        y[n] = strtod(end + 1, &end);
+        n++;
+        p = end;
+        while (*p == ' ' || *p == '\n')
+            p++;
+    }
+    return n;
+}
+
+/* Synthetic steps: a smooth speed with one spike and one dip. */
+static void synthetic_steps(steps *k, size_t n, size_t spike, size_t dip)
+{
+    size_t i;
+    memset(k, 0, sizeof *k);
+    for (i = 0; i < n; i++) {
+        fcsim_step s;
+        memset(&s, 0, sizeof s);
+        s.time_s = 0.5 * (double)(i + 1);
+        s.speed_kmh = 10 + 5 * sin(s.time_s / 7);
+        if (i == spike)
+            s.speed_kmh = 42.25;
+        if (i == dip)
+            s.speed_kmh = 1.5;
+        s.gear = 'F';
+        s.engine_rpm = 1200 + 300 * cos(s.time_s / 11);
+        s.engine_kw = 10;
+        s.fuel_g = 0.1 * (double)i;
+        keep_step(k, &s);
+    }
+}
+
+TEST(plot_polyline_extremes_map_back_to_the_data)
+{
+    steps k;
+    membuf m = {NULL, 0, 0, 0};
+    fcsim_plot *p = NULL;
+    plot_layout l;
+    size_t n, i, imin = 0, imax = 0, cap = 4 * PLOT_BUCKETS;
+    double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
+    const svg_axis *ya;
+    double tol;
+    synthetic_steps(&k, 50000, 31337, 777);
+    CHECK(plot_steps(&k, NULL, NAN, NAN, NULL, &m, &p) == FCSIM_OK);
+    if (!p || !x || !y)
+        return;
+    plot_layout_compute(p, &l);
+    ya = &l.panel[plot_series_panel(PS_SPEED)].y;
+    n = polyline_points(m.data, PS_SPEED, x, y, cap);
+    CHECK(n > PLOT_BUCKETS / 2 && n <= 2 * PLOT_BUCKETS);
+    for (i = 0; i < n; i++) {
+        if (y[i] < y[imax])
+            imax = i; /* pixels grow downwards */
+        if (y[i] > y[imin])
+            imin = i;
+        CHECK(x[i] >= l.x.p0 - 0.005 && x[i] <= l.x.p1 + 0.005);
+        CHECK(y[i] >= ya->p1 - 0.005 && y[i] <= ya->p0 + 0.005);
+    }
+    /* 0.005 px (the %.2f rounding) back in data units */
+    tol = 0.005 * fabs((ya->d1 - ya->d0) / (ya->p1 - ya->p0));
+    CHECK(fabs(svg_unmap(ya, y[imax]) - 42.25) <= tol);
+    CHECK(fabs(svg_unmap(ya, y[imin]) - 1.5) <= tol);
+    tol = 0.005 * fabs((l.x.d1 - l.x.d0) / (l.x.p1 - l.x.p0));
+    CHECK(fabs(svg_unmap(&l.x, x[imax]) - 0.5 * 31338) <= tol);
+    CHECK(fabs(svg_unmap(&l.x, x[imin]) - 0.5 * 778) <= tol);
+    /* the axis starts at the first interval's start and covers the data */
+    CHECK(l.x.d0 == 0 && l.x.d1 == 25000);
+    CHECK(ya->d0 <= 1.5 && ya->d1 >= 42.25);
+    /* the time axis has 1-2-5 ticks */
+    CHECK(is_nice(l.x_step));
+    fcsim_plot_free(p);
+    free(x);
+    free(y);
+    free(k.s);
+    free(m.data);
+}
+
+TEST(plot_memory_is_bounded_and_keeps_extremes)
+{
+    fcsim_plot *p = NULL;
+    fcsim_step s;
+    fcsim_error err;
+    unsigned long i, n = 3000000;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    size_t b;
+    CHECK(fcsim_plot_new(NULL, NAN, NAN, &p, &err) == FCSIM_OK);
+    if (!p)
+        return;
+    memset(&s, 0, sizeof s);
+    s.gear = 'F';
+    for (i = 0; i < n; i++) {
+        s.time_s = 0.1 * (double)(i + 1);
+        s.speed_kmh = (double)((i * 7919u) % 10007u);
+        fcsim_plot_step(p, &s);
+    }
+    CHECK(p->nb <= PLOT_BUCKETS && p->nb > PLOT_BUCKETS / 2);
+    for (b = 0; b < p->nb; b++) {
+        lo = fmin(lo, p->b[b].lo[PS_SPEED]);
+        hi = fmax(hi, p->b[b].hi[PS_SPEED]);
+    }
+    CHECK(lo == 0 && hi == 10006);
+    CHECK(p->steps == n);
+    fcsim_plot_free(p);
+}
+
+TEST(plot_integrals_match_the_run_audit)
+{
+    steps k;
+    fcsim_summary sum;
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    fcsim_plot *p = NULL, *w = NULL;
+    membuf m = {NULL, 0, 0, 0};
+    const fcsim_energy *e = &sum.energy_kj;
+    double cells = 0, dist = 0, fuel = 0;
+    size_t i;
+    CHECK(reference_steps(&k, &sum) == 0);
+    CHECK(fcsim_vehicle_load(REF_VEHICLE, &v, &err) == FCSIM_OK);
+    CHECK(plot_steps(&k, v, NAN, NAN, NULL, &m, &p) == FCSIM_OK);
+    if (!p)
+        return;
+    CHECK_REL(p->duration, sum.duration_s, 1e-12);
+    CHECK_REL(p->e[PA_ENGINE], e->engine_work, 1e-9);
+    CHECK_REL(p->e[PA_PUMP] - p->e[PA_TURBINE], e->converter_loss, 1e-9);
+    CHECK_REL(p->e[PA_AUX], e->auxiliaries, 1e-9);
+    CHECK_REL(p->e[PA_HYD] / p->eta_hm, e->hydraulic, 1e-9);
+    CHECK_REL(p->e[PA_WHEEL], e->wheel_traction, 1e-6);
+    CHECK_REL((p->fuel1 - p->fuel0) * p->lhv, e->fuel, 1e-12);
+    for (i = 0; i < (size_t)(p->hx * p->hy); i++)
+        cells += p->hist[i];
+    CHECK_REL(cells + p->hist_out, sum.duration_s, 1e-9);
+    /* a window (10, 20]: 40 steps, cumulative values from the window start */
+    m.len = 0;
+    CHECK(plot_steps(&k, v, 10, 20, NULL, &m, &w) == FCSIM_OK);
+    for (i = 0; i < k.n; i++)
+        if (k.s[i].time_s > 10 && k.s[i].time_s <= 20) {
+            dist += k.s[i].speed_kmh / 3.6 * 0.25;
+            fuel += k.s[i].fuel_g_per_h * 0.25 / 3600;
+        }
+    if (w) {
+        CHECK(w->steps == 40);
+        CHECK_REL(w->duration, 10, 1e-12);
+        CHECK(fabs((w->dist1 - w->dist0) - dist) < 1e-9);
+        CHECK(fabs((w->fuel1 - w->fuel0) - fuel) < 1e-9);
+    }
+    fcsim_plot_free(w);
+    fcsim_plot_free(p);
+    fcsim_vehicle_free(v);
+    free(k.s);
+    free(m.data);
+}
