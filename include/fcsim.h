@@ -418,7 +418,8 @@ fcsim_status fcsim_steps_read_buffer(const char *data, size_t len,
 /* A copy of a vehicle's full-load curve and fuel map, evaluated as a run
  * evaluates them (a bsfc map becomes a fuel-rate map with the 0 Nm idle
  * row).  Independent of the vehicle once created.  FCSIM_OK, FCSIM_ENOMEM
- * or FCSIM_EARG; free with fcsim_engine_map_free. */
+ * or FCSIM_EARG; free with fcsim_engine_map_free.  The functions below
+ * give NaN (or 0 points) for a NULL map. */
 typedef struct fcsim_engine_map fcsim_engine_map;
 
 fcsim_status fcsim_engine_map_new(const fcsim_vehicle *vehicle,

@@ -88,10 +88,17 @@ void fcsim_engine_map_free(fcsim_engine_map *m)
 void fcsim_engine_map_range(const fcsim_engine_map *m, double *rpm_lo,
                             double *rpm_hi, double *nm_hi)
 {
-    const curve *fl = &m->full_load;
-    const grid *g = &m->fuel;
+    const curve *fl;
+    const grid *g;
     size_t i;
-    double top = m->map_nm_max;
+    double top;
+    if (!m) {
+        *rpm_lo = *rpm_hi = *nm_hi = NAN;
+        return;
+    }
+    fl = &m->full_load;
+    g = &m->fuel;
+    top = m->map_nm_max;
     for (i = 0; i < fl->n; i++)
         top = fmax(top, fl->y[i]);
     *rpm_lo = fmin(g->x[0], fl->x[0]);
@@ -103,7 +110,12 @@ void fcsim_engine_map_fuel_range(const fcsim_engine_map *m, double *rpm_lo,
                                  double *rpm_hi, double *nm_lo,
                                  double *nm_hi)
 {
-    const grid *g = &m->fuel;
+    const grid *g;
+    if (!m) {
+        *rpm_lo = *rpm_hi = *nm_lo = *nm_hi = NAN;
+        return;
+    }
+    g = &m->fuel;
     *rpm_lo = g->x[0];
     *rpm_hi = g->x[g->nx - 1];
     *nm_lo = g->y[0];
@@ -113,6 +125,8 @@ void fcsim_engine_map_fuel_range(const fcsim_engine_map *m, double *rpm_lo,
 size_t fcsim_engine_map_full_load_points(const fcsim_engine_map *m,
                                          size_t i, double *rpm, double *nm)
 {
+    if (!m)
+        return 0;
     if (i < m->full_load.n) {
         *rpm = m->full_load.x[i];
         *nm = m->full_load.y[i];
@@ -123,6 +137,8 @@ size_t fcsim_engine_map_full_load_points(const fcsim_engine_map *m,
 double fcsim_engine_map_full_load(const fcsim_engine_map *m, double rpm)
 {
     size_t cache = 0;
+    if (!m)
+        return NAN;
     return curve_eval(&m->full_load, rpm, &cache);
 }
 
@@ -130,6 +146,8 @@ double fcsim_engine_map_fuel(const fcsim_engine_map *m, double rpm,
                              double nm)
 {
     size_t cx = 0, cy = 0;
+    if (!m)
+        return NAN;
     return grid_eval(&m->fuel, rpm, nm, &cx, &cy);
 }
 

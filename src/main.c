@@ -96,9 +96,11 @@ static void print_help(void)
         "infeasible\n"
         "intervals under --strict.\n"
         "\n"
-        "Other commands: %s plot STEPS.csv (charts from a per-step CSV), %s "
-        "cycle vdi2198\n",
-        prog, prog, prog);
+        "Other commands:\n"
+        "  %s plot STEPS.csv ...   SVG charts of a per-step CSV (%s plot "
+        "--help)\n"
+        "  %s cycle vdi2198 ...    write a VDI 2198-style cycle\n",
+        prog, prog, prog, prog);
     print_keys(stdout);
 }
 
@@ -756,8 +758,8 @@ static int parse_plot(int argc, char **argv, plot_opts *po, int *done)
         }
     }
     if (argc - optind != 1)
-        return usage_error("%s", "fcsim plot: expected one STEPS.csv "
-                                 "(fcsim plot --help)");
+        return usage_error("%s", "plot: expected one STEPS.csv (fcsim "
+                                 "plot --help)");
     po->steps = argv[optind];
     if (!(isnan(po->from) || isnan(po->to) || po->from < po->to))
         return usage_error("%s", "--from must be below --to");
