@@ -254,49 +254,44 @@ static void density_cells(svg *s, const fcsim_plot *p, const map_frame *f)
     svg_put(s, "</g>\n");
 }
 
-/* Contours with labels, clipped below the full-load curve. */
-static fcsim_status contours(svg *s, const fcsim_plot *p, const map_frame *f)
+/* Trace level lv[i] and place its label clear of boxes[0..i); the label
+ * box goes to boxes[i] (far off when no place was found). */
+static void level_trace(svg *s, const fcsim_plot *p, const map_frame *f,
+                        const double *z, const double *lv, int i,
+                        label_box *boxes)
 {
-    double *z = malloc((size_t)NSX * NSY * sizeof *z);
-    double lv[MAX_LEVELS], min, min_n, min_t;
-    label_box boxes[MAX_LABELS];
-    double lx[MAX_LEVELS], ly[MAX_LEVELS];
-    int i, n;
-    if (!z)
-        return FCSIM_ENOMEM;
-    bsfc_field(p, z, &min, &min_n, &min_t);
-    n = isfinite(min) ? bsfc_levels(min, lv) : 0;
-    svg_put(s, "<clipPath id=\"full-load-clip\"><polygon points=\"");
-    full_load_points(s, f);
-    svg_put(s, " %f,%f %f,%f\"/></clipPath>\n<g clip-path=\"url(#full-load-clip)\">\n",
-            full_load_end(f, 1), f->bottom, full_load_end(f, 0), f->bottom);
-    for (i = 0; i < n; i++) {
-        contour_ctx c;
-        memset(&c, 0, sizeof c);
-        c.f = f;
-        c.level = lv[i];
-        c.tx = f->left + 0.62 * (f->right - f->left);
-        c.ty = f->top + 0.78 * (f->bottom - f->top);
-        c.boxes = boxes;
-        c.nboxes = (size_t)i;
-        c.box_w = lv[i] >= 1000 ? 34 : 26;
-        c.best = HUGE_VAL;
-        contour(s, &c, p, z);
-        lx[i] = c.bx;
-        ly[i] = c.by;
-        boxes[i].x0 = c.bx - c.box_w / 2;
-        boxes[i].x1 = c.bx + c.box_w / 2;
-        boxes[i].y0 = c.by - 8;
-        boxes[i].y1 = c.by + 8;
-        if (!isfinite(c.best))
-            boxes[i].x0 = boxes[i].x1 = boxes[i].y0 = boxes[i].y1 = -1e9;
-    }
-    svg_put(s, "</g>\n<g font-size=\"12\" text-anchor=\"middle\" "
+    contour_ctx c;
+    memset(&c, 0, sizeof c);
+    c.f = f;
+    c.level = lv[i];
+    c.tx = f->left + 0.62 * (f->right - f->left);
+    c.ty = f->top + 0.78 * (f->bottom - f->top);
+    c.boxes = boxes;
+    c.nboxes = (size_t)i;
+    c.box_w = lv[i] >= 1000 ? 34 : 26;
+    c.best = HUGE_VAL;
+    contour(s, &c, p, z);
+    if (!isfinite(c.best))
+        c.bx = c.by = -1e9;
+    boxes[i].x0 = c.bx - c.box_w / 2;
+    boxes[i].x1 = c.bx + c.box_w / 2;
+    boxes[i].y0 = c.by - 8;
+    boxes[i].y1 = c.by + 8;
+}
+
+/* The labels of the traced levels, then the minimum's marker. */
+static void level_labels(svg *s, const map_frame *f, const double *lv, int n,
+                         const label_box *boxes, double min, double min_n,
+                         double min_t)
+{
+    int i;
+    svg_put(s, "<g font-size=\"12\" text-anchor=\"middle\" "
                "stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">\n");
     for (i = 0; i < n; i++)
         if (boxes[i].x0 > -1e8)
-            svg_put(s, "<text x=\"%f\" y=\"%f\">%d</text>\n", lx[i], ly[i] + 4,
-                    (int)lv[i]);
+            svg_put(s, "<text x=\"%f\" y=\"%f\">%d</text>\n",
+                    0.5 * (boxes[i].x0 + boxes[i].x1),
+                    0.5 * (boxes[i].y0 + boxes[i].y1) + 4, (int)lv[i]);
     svg_put(s, "</g>\n");
     if (isfinite(min))
         svg_put(s,
@@ -306,6 +301,28 @@ static fcsim_status contours(svg *s, const fcsim_plot *p, const map_frame *f)
                 "min %1 g/kWh</text>\n",
                 svg_map(&f->x, min_n), svg_map(&f->y, min_t) - 7, OI_YELLOW,
                 svg_map(&f->x, min_n) + 10, svg_map(&f->y, min_t) - 8, min);
+}
+
+/* Contours with labels, clipped below the full-load curve. */
+static fcsim_status contours(svg *s, const fcsim_plot *p, const map_frame *f)
+{
+    double *z = malloc((size_t)NSX * NSY * sizeof *z);
+    double lv[MAX_LEVELS], min, min_n, min_t;
+    label_box boxes[MAX_LABELS];
+    int i, n;
+    if (!z)
+        return FCSIM_ENOMEM;
+    bsfc_field(p, z, &min, &min_n, &min_t);
+    n = isfinite(min) ? bsfc_levels(min, lv) : 0;
+    svg_put(s, "<clipPath id=\"full-load-clip\"><polygon points=\"");
+    full_load_points(s, f);
+    svg_put(s, " %f,%f %f,%f\"/></clipPath>\n"
+               "<g clip-path=\"url(#full-load-clip)\">\n",
+            full_load_end(f, 1), f->bottom, full_load_end(f, 0), f->bottom);
+    for (i = 0; i < n; i++)
+        level_trace(s, p, f, z, lv, i, boxes);
+    svg_put(s, "</g>\n");
+    level_labels(s, f, lv, n, boxes, min, min_n, min_t);
     free(z);
     return FCSIM_OK;
 }
