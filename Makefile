@@ -16,6 +16,9 @@ LIB_SRC := src/err.c src/util.c src/num.c src/lineio.c src/csv.c src/ini.c \
            src/vehicle.c src/cycle.c src/roadload.c src/driveline.c \
            src/hydraulics.c src/auxiliaries.c src/sim.c src/report.c \
            src/vdi2198.c src/sweep.c src/batch.c
+# SVG plots (docs/plots.md)
+LIB_SRC += src/stepcsv.c src/enginemap.c src/svg.c src/plot.c src/plotmap.c \
+           src/plotaudit.c
 LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
 HEADERS := $(wildcard include/*.h src/*.h src/*.def)
 
@@ -73,3 +76,10 @@ install: all
 	install -m 755 $(BUILD)/fcsim $(DESTDIR)$(PREFIX)/bin/fcsim
 	install -m 644 $(BUILD)/libfcsim.a $(DESTDIR)$(PREFIX)/lib/libfcsim.a
 	install -m 644 include/fcsim.h $(DESTDIR)$(PREFIX)/include/fcsim.h
+
+# XML well-formedness checker used by the plot cases (tests/tools).
+$(BUILD)/xmlcheck: tests/tools/xmlcheck_main.c $(BUILD)/obj/test_xmlcheck.o
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) -Itests/unit $^ -o $@
+
+test: $(BUILD)/xmlcheck
