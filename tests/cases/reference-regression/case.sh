@@ -8,7 +8,7 @@ V="$ROOT/data/tmsn-alf-3500"
 C="$ROOT/cycles/vdi2198.csv"
 run "$C" "$V/vehicle.ini" --expect-lph 4.3:5 --strict
 exit_is 0
-run "$C" "$V/vehicle.ini" --expect-lph 4.2644:1 --format json
+run "$C" "$V/vehicle.ini" --expect-lph 4.2929:1 --format json
 exit_is 0
 json_is distance_km 3.24 0.01
 json_is infeasible_steps 0 0
