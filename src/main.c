@@ -1095,7 +1095,9 @@ static void print_sensitivity_help(void)
            "Elasticity of fuel L/h to each numeric parameter, (dL/L)/(dx/x), by central\n"
            "differences (one-sided at the edge of a key's valid range), sorted by size.\n\n"
            "  --params A,B,...     keys to perturb (default: the design levers below)\n"
-           "  --step PCT           relative step in %% (default 1)\n"
+           "  --step PCT           relative step in %% (default 5; L/h is piecewise\n"
+           "                       smooth -- fuel cut, mode switches -- so small steps\n"
+           "                       can land on a jump)\n"
            "  -f, --format text|csv|json\n"
            "  -s, --set SECTION.KEY=VALUE, -j, --jobs N, -h, --help\n\n"
            "Default keys (unset or zero ones are skipped):\n", prog);
@@ -1273,7 +1275,7 @@ static int cmd_sensitivity(int argc, char **argv)
     fcsim_vehicle *v = NULL;
     fcsim_cycle *c = NULL;
     fcsim_format fmt = FCSIM_FORMAT_TEXT;
-    double h = 0.01, base = 0;
+    double h = 0.05, base = 0;
     long nn = (long)(sizeof default_levers / sizeof *default_levers);
     size_t i, n = 0;
     int ch, r, code = EXIT_OK, explicit_list = 0;

@@ -1,11 +1,15 @@
 # the elasticity of litres on fuel density is -1: by central differences
-# with step h it is exactly -1/(1 - h^2) = -1.0001 at h = 1 %
+# with step h it is exactly -1/(1 - h^2) = -1.0001 at h = 1 %, -1.0025063
+# at the default 5 %
 C="$ROOT/cycles/vdi2198.csv"
 V="$ROOT/data/tmsn-alf-3500/vehicle.ini"
-run sensitivity "$C" "$V" --params fuel.density_kg_per_l,vehicle.mass_kg --format csv
+run sensitivity "$C" "$V" --params fuel.density_kg_per_l,vehicle.mass_kg --format csv --step 1
 exit_is 0
 cp "$W/.out" s.csv
 csv_is s.csv 1 elasticity -1.000100010001 1e-9
+run sensitivity "$C" "$V" --params fuel.density_kg_per_l --format csv
+cp "$W/.out" s5.csv
+csv_is s5.csv 1 elasticity -1.0025062656641603 1e-9
 [ "$(sed -n 2p s.csv | cut -d, -f1)" = fuel.density_kg_per_l ] || fail "sorted by size"
 # a key at the edge of its range is perturbed one-sided
 run sensitivity "$C" "$V" --params converter.capacity_factor,driveline.axle_efficiency --set driveline.axle_efficiency=1 --format csv
