@@ -27,7 +27,7 @@ TEST_OBJ := $(TEST_SRC:tests/unit/%.c=$(BUILD)/obj/test_%.o)
 REF_CYCLE   := cycles/vdi2198.csv
 REF_VEHICLE := data/tmsn-alf-3500/vehicle.ini
 
-.PHONY: all run test install clean cycles
+.PHONY: all run test install clean cycles asan leakcheck
 all: $(BUILD)/fcsim $(BUILD)/libfcsim.a
 
 $(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
@@ -83,3 +83,24 @@ $(BUILD)/xmlcheck: tests/tools/xmlcheck_main.c $(BUILD)/obj/test_xmlcheck.o
 	@$(CC) $(ALL_CFLAGS) -Itests/unit $^ -o $@
 
 test: $(BUILD)/xmlcheck
+
+# The whole test suite built with AddressSanitizer and UndefinedBehavior-
+# Sanitizer (clang if present, else gcc); any report aborts the test.
+ASAN_CC    ?= $(shell command -v clang >/dev/null 2>&1 && echo clang || echo gcc)
+ASAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+              -fno-sanitize-recover=all
+asan:
+	$(MAKE) BUILD=build-asan CC=$(ASAN_CC) CFLAGS="$(ASAN_FLAGS)" \
+	        build-asan/fcsim build-asan/unit_tests build-asan/xmlcheck
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	        sh tests/run.sh build-asan
+
+# The end-to-end cases (and the unit tests) under valgrind: any error or
+# leak makes the run exit 99, which fails the case.
+VALGRIND := valgrind -q --leak-check=full --show-leak-kinds=all \
+            --errors-for-leak-kinds=all --error-exitcode=99
+leakcheck: $(BUILD)/fcsim $(BUILD)/unit_tests $(BUILD)/xmlcheck
+	@command -v valgrind >/dev/null || { echo "leakcheck needs valgrind (Debian package valgrind)"; exit 1; }
+	$(VALGRIND) $(BUILD)/unit_tests >/dev/null
+	FCSIM_WRAP="$(VALGRIND)" sh tests/run_cases.sh $(BUILD)/fcsim

@@ -562,7 +562,7 @@ static int ini_item_cb(void *user, const ini_item *it, fcsim_error *err)
         c->in_section = 1;
         return 0;
     }
-    if (!it->section[0] && strcmp(it->key, "include") == 0)
+    if (strcmp(it->key, "include") == 0)
         return handle_include(c, it, err);
     id = find_param(it->section, it->key);
     if (id < 0)

@@ -17,14 +17,15 @@
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 FCSIM=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 FIX=$ROOT/tests/fixtures
-export ROOT FCSIM FIX
+FCSIM_WRAP=${FCSIM_WRAP:-}
+export ROOT FCSIM FIX FCSIM_WRAP
 passed=0
 failed=0
 
 fail() { echo "FAIL case/$name: $*"; case_ok=0; }
 
 run() {
-    "$FCSIM" "$@" >"$W/.out" 2>"$W/.err"
+    $FCSIM_WRAP "$FCSIM" "$@" >"$W/.out" 2>"$W/.err"
     rc=$?
 }
 exit_is() { [ "$rc" -eq "$1" ] || fail "exit $rc, want $1; stderr: $(head -c 300 "$W/.err")"; }

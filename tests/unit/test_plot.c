@@ -42,15 +42,17 @@ static int mem_emit(void *user, const char *text, size_t len)
     return 0;
 }
 
+static membuf put_buf;
+
 static const char *put(const char *fmt, double v)
 {
-    static membuf m;
+    membuf *mp = &put_buf;
     svg s;
-    m.len = 0;
-    svg_init(&s, mem_emit, &m);
+    mp->len = 0;
+    svg_init(&s, mem_emit, mp);
     svg_put(&s, fmt, v);
     svg_finish(&s);
-    return m.data ? m.data : "";
+    return mp->data ? mp->data : "";
 }
 
 TEST(svg_fixed_rounds_without_locale_or_negative_zero)
@@ -72,6 +74,8 @@ TEST(svg_fixed_rounds_without_locale_or_negative_zero)
     CHECK_STR(b, "7");
     b[svg_fixed(b, 3.14159, 4)] = '\0';
     CHECK_STR(b, "3.1416");
+    free(put_buf.data);
+    memset(&put_buf, 0, sizeof put_buf);
 }
 
 /* A 1-2-5 step? */

@@ -380,3 +380,51 @@ TEST(run_floor_rate_limits_by_hand)
     fcsim_cycle_free(c);
     fcsim_vehicle_free(v);
 }
+
+/* Extreme but valid inputs: nothing NaN or infinite comes out, and the
+ * audit still closes.  Each case is a set of overrides on the reference
+ * truck and an inline cycle. */
+TEST(run_extreme_inputs_stay_finite)
+{
+    static const char *const heavy[] = {"vehicle.mass_kg=1e7",
+                                        "vehicle.rotating_mass_factor=10",
+                                        "engine.inertia_kgm2=1000", NULL};
+    static const char *const light[] = {"vehicle.mass_kg=1e-6",
+                                        "vehicle.wheel_radius_m=10",
+                                        "driveline.gear_ratio_forward=1000",
+                                        "engine.idle_rpm=1",
+                                        "engine.rated_rpm=1e5",
+                                        "engine.max_rpm=1e5", NULL};
+    static const char *const hydro[] = {"hydraulics.pump_displacement_cc=1e5",
+                                        "hydraulics.lifted_mass_kg=1e6",
+                                        "hydraulics.lift_area_cm2=1e-3",
+                                        "hydraulics.volumetric_efficiency=1e-9",
+                                        "hydraulics.hydromechanical_efficiency=1e-9",
+                                        "auxiliaries.fan_kw_at_rated=1e4", NULL};
+    static const char tiny_dt[] = "time_s,speed_kmh,gear,lift_mps\n"
+                                  "0,0,N,0\n1e-9,0.001,F,0\n2e-9,1000,F,10\n"
+                                  "3e-9,0,R,-10\n1,1000,R,0\n1.000000001,0,N,10\n"
+                                  "2,1e-300,F,0\n3,1e-300,F,0\n";
+    static const char grades[] = "time_s,speed_kmh,grade_pct\n0,5,100\n"
+                                 "1,5,-100\n2,0,100\n3,999,-100\n4,0,0\n";
+    const char *const *sets[] = {heavy, light, hydro, NULL};
+    const char *cycles[] = {tiny_dt, grades};
+    size_t i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 2; j++) {
+            capture cap;
+            fcsim_summary s;
+            fcsim_error err;
+            const char *const none[] = {NULL};
+            const double *d = &s.duration_s;
+            CHECK(run_text("data/tmsn-alf-3500/vehicle.ini",
+                           sets[i] ? sets[i] : none, cycles[j], &cap, &s,
+                           &err) == 0);
+            CHECK(cap.finite);
+            for (; d <= &s.mean_engine_kw; d++)
+                CHECK(isfinite(*d) || d == &s.fuel_l_per_100km);
+            CHECK(isfinite(s.energy_kj.engine_work) &&
+                  isfinite(s.energy_kj.fuel));
+            check_audit(&s);
+        }
+}

@@ -1,0 +1,21 @@
+# byte-identical outputs across -O0/-O2 and gcc/clang (the Makefile turns
+# floating-point contraction off): the reference run's summary and steps,
+# a sweep and a cycle, from binaries built here against this one
+C="$ROOT/cycles/vdi2198.csv"
+V="$ROOT/data/tmsn-alf-3500/vehicle.ini"
+outputs() { # outputs BIN PREFIX
+    "$1" "$C" "$V" --format json -o "$2.steps.csv" >"$2.json"
+    "$1" sweep "$C" "$V" --vary vehicle.mass_kg=8000,9000 --vary converter.capacity_factor=0.9,1.1 >"$2.sweep.csv"
+    "$1" cycle vdi2198 --fwd-kmh 14 -o "$2.cycle.csv"
+}
+outputs "$FCSIM" ref
+for build in "gcc -O0" "gcc -O3" "clang -O0" "clang -O2"; do
+    set -- $build
+    command -v "$1" >/dev/null 2>&1 || { echo "skip $1 (not installed)"; continue; }
+    b="$W/b-$1$2"
+    make -s -C "$ROOT" BUILD="$b" CC="$1" OPT="$2" "$b/fcsim" >/dev/null 2>&1 || { fail "build with $1 $2 failed"; continue; }
+    outputs "$b/fcsim" "x$1$2"
+    for f in json steps.csv sweep.csv cycle.csv; do
+        cmp -s "ref.$f" "x$1$2.$f" || fail "$1 $2: $f differs from the test binary's"
+    done
+done

@@ -1,0 +1,49 @@
+#!/bin/sh
+# tests/errors_doc.sh -- write docs/errors.md from the bad-input catalogue
+# (tests/cases/err-*/): sh tests/errors_doc.sh > docs/errors.md
+root=$(cd "$(dirname "$0")/.." && pwd)
+cat <<'HEAD'
+# Errors: the bad-input catalogue
+
+Every input error is reported on stderr as `PATH:LINE:COL: message`
+(`PATH:LINE:` or `PATH:` where no column or line applies), where the
+message says what is wrong and how to fix it.  The exit status is 3 for
+input and output errors and 2 for usage errors; no per-step file (and no
+temporary file) is left behind.
+
+## Limits
+
+| limit | value | beyond it |
+|---|---|---|
+| line length | 65536 bytes (`FCSIM_MAX_LINE`) | error naming the line; never truncated |
+| fields per CSV record | 256 (`FCSIM_MAX_FIELDS`) | error |
+| rows of a converter, full-load or fuel-map table | 100000 (`FCSIM_MAX_TABLE_ROWS`) | error |
+| vehicle.ini includes | 8 deep (`FCSIM_MAX_INCLUDE_DEPTH`) | error (catches include loops) |
+| number text | 400 characters | error |
+| cycle length | none: `fcsim CYCLE VEHICLE` streams the cycle (memory does not grow with it); `sweep`, `sensitivity` and `calibrate` load it once (about 80 bytes per row) and fail cleanly when memory runs out | out of memory: exit 3 |
+| values per `--vary` | 1000000 | usage error |
+
+Numbers are decimal only (digits, optional sign, point and exponent):
+units, thousands separators, decimal commas, hex, `inf` and `nan` are
+refused.  Accepted and equivalent: a UTF-8 byte-order mark, CRLF line
+ends, quoted fields, blanks around fields, `#` comment lines and blank
+lines, columns named `_...` (comments) — see
+tests/cases/spreadsheet-exports.
+
+## The catalogue
+
+Each row is a folder `tests/cases/NAME/` with the input files, `args`
+(the command line after `fcsim`), `exit` and `message` (fragments that
+stderr must contain).  `make test` runs them all; `make asan` and
+`make leakcheck` run them under the sanitizers and valgrind.
+
+| case | command line | exit | message (fragments) |
+|---|---|---|---|
+HEAD
+for d in "$root"/tests/cases/err-*/; do
+    name=$(basename "$d")
+    msg=$(sed 's/|/\\|/g; s/$/<br>/' "$d/message" | tr -d '\n' | sed 's/<br>$//')
+    printf '| %s | `fcsim %s` | %s | %s |\n' "$name" "$(cat "$d/args")" "$(cat "$d/exit")" "$msg"
+done
+echo
+echo "$(ls -d "$root"/tests/cases/err-*/ | wc -l | tr -d ' ') cases."
