@@ -27,7 +27,7 @@ TEST_OBJ := $(TEST_SRC:tests/unit/%.c=$(BUILD)/obj/test_%.o)
 REF_CYCLE   := cycles/vdi2198.csv
 REF_VEHICLE := data/tmsn-alf-3500/vehicle.ini
 
-.PHONY: all run test install clean cycles asan leakcheck
+.PHONY: all run test install clean cycles asan leakcheck bench
 all: $(BUILD)/fcsim $(BUILD)/libfcsim.a
 
 $(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
@@ -104,3 +104,13 @@ leakcheck: $(BUILD)/fcsim $(BUILD)/unit_tests $(BUILD)/xmlcheck
 	@command -v valgrind >/dev/null || { echo "leakcheck needs valgrind (Debian package valgrind)"; exit 1; }
 	$(VALGRIND) $(BUILD)/unit_tests >/dev/null
 	FCSIM_WRAP="$(VALGRIND)" sh tests/run_cases.sh $(BUILD)/fcsim
+
+# Benchmarks with release flags (docs/performance.md); BENCH_ARGS=--quick
+# skips the 3.6M and 36M-row cycles.  No timing is ever asserted.
+BENCH_DIR ?= /tmp
+bench:
+	$(MAKE) BUILD=build-bench OPT=-O2 build-bench/fcsim build-bench/libfcsim.a
+	@$(CC) $(ALL_CFLAGS) -O2 tests/bench/bench.c build-bench/libfcsim.a \
+	        $(LDLIBS) -o build-bench/bench
+	build-bench/bench build-bench/fcsim $(REF_CYCLE) $(REF_VEHICLE) \
+	        $(BENCH_DIR) $(BENCH_ARGS)

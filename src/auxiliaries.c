@@ -3,6 +3,6 @@
 
 double aux_power_kw(const aux_params *p, double n)
 {
-    double x = n / p->rated_rpm;
+    double x = n * p->per_rpm;
     return p->fan_kw * x * x * x + p->tpump_kw * x + p->const_kw;
 }

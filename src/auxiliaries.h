@@ -3,7 +3,7 @@
 #define FCSIM_AUXILIARIES_H
 
 typedef struct aux_params {
-    double rated_rpm;
+    double per_rpm;     /* 1 / rated speed */
     double fan_kw;      /* at rated speed, ~ n^3 */
     double tpump_kw;    /* transmission charge pump at rated, ~ n */
     double const_kw;    /* alternator + other */

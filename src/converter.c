@@ -19,6 +19,7 @@ void tc_free(tc_table *tc)
     free(tc->c1);
     free(tc->c2);
     free(tc->nu_hi);
+    free(tc->mu_slope);
     memset(tc, 0, sizeof *tc);
 }
 
@@ -61,6 +62,7 @@ static int prepare_segment(tc_table *tc, size_t j, const csvtab *t,
     double a0 = tc->mu[j] - a1 * tc->nu[j];
     double b0 = tc->mp[j] - b1 * tc->nu[j];
     double hi = tc->nu[j + 1], lo = tc->nu[j];
+    tc->mu_slope[j] = a1;
     tc->c2[j] = a1 * b1;
     tc->c1[j] = a0 * b1 + a1 * b0;
     tc->c0[j] = a0 * b0;
@@ -104,7 +106,9 @@ static int prepare(tc_table *tc, const csvtab *t, fcsim_error *err)
     tc->c1 = malloc(z * sizeof *tc->c1);
     tc->c2 = malloc(z * sizeof *tc->c2);
     tc->nu_hi = malloc(z * sizeof *tc->nu_hi);
-    if (!tc->neg_g || !tc->c0 || !tc->c1 || !tc->c2 || !tc->nu_hi) {
+    tc->mu_slope = malloc(z * sizeof *tc->mu_slope);
+    if (!tc->neg_g || !tc->c0 || !tc->c1 || !tc->c2 || !tc->nu_hi ||
+        !tc->mu_slope) {
         err_nomem(err, t->path);
         return -1;
     }
@@ -170,17 +174,16 @@ void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
     /* Unknown w = nu/s = 1000/n_pump with s = n_t/1000: then
      * mu*mp = t_t*w^2 gives (c2 s^2 - t_t) w^2 + c1 s w + c0 = 0,
      * which stays finite as n_t -> 0. */
-    double s = n_t / 1000;
-    double k = t_t / (s * s); /* may overflow to +inf: segment 0 then */
+    double s = n_t / 1000, inv_s = 1000 / n_t;
+    double k = t_t * inv_s * inv_s; /* may overflow to +inf: segment 0 */
     size_t j = table_find(tc->neg_g, tc->nseg + 1, -k, cache);
     double w, nu, mu;
     if (j >= tc->nseg)
         j = tc->nseg - 1;
     w = quadratic_root(tc->c2[j] * s * s - t_t, tc->c1[j] * s, tc->c0[j],
-                       tc->nu[j] / s, tc->nu_hi[j] / s);
+                       tc->nu[j] * inv_s, tc->nu_hi[j] * inv_s);
     nu = w * s;
-    mu = tc->mu[j] + (tc->mu[j + 1] - tc->mu[j]) * (nu - tc->nu[j]) /
-                         (tc->nu[j + 1] - tc->nu[j]);
+    mu = tc->mu[j] + tc->mu_slope[j] * (nu - tc->nu[j]);
     out->nu = nu;
     out->mu = mu;
     out->n_pump = 1000 / w;

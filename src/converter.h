@@ -21,6 +21,7 @@ typedef struct tc_table {
     size_t nseg;       /* traction segments: [nu[j], nu[j+1]], j < nseg */
     double *neg_g;     /* -mu*mp/nu^2 at nodes 0..nseg (increasing; -inf at 0) */
     double *c0, *c1, *c2; /* mu*mp polynomial of each traction segment */
+    double *mu_slope;  /* d mu / d nu of each traction segment */
     double *nu_hi;     /* upper end of each traction segment (mp >= 0 part) */
 } tc_table;
 

@@ -8,7 +8,7 @@
 #include "num.h"
 #include "util.h"
 
-#define CSV_TEXT_CAP ((size_t)FCSIM_MAX_LINE + FCSIM_MAX_FIELDS + 8)
+#define CSV_TEXT_CAP ((size_t)FCSIM_MAX_LINE + 8)
 
 static fcsim_status csv_init(csv_reader *r, fcsim_error *err)
 {
@@ -58,74 +58,93 @@ static int fail(const csv_reader *r, long col, const char *msg,
     return -1;
 }
 
-/* Split one line into fields; 0 or -1. */
+/* Unquote the field that starts at the '"' at t[i] in place; the field's
+ * text ends up at t[*out..).  Returns the index after the field's
+ * trailing blanks, or (size_t)-1 on error. */
+static size_t unquote(csv_reader *r, char *t, size_t i, size_t len,
+                      size_t *out, fcsim_error *err)
+{
+    size_t o = i, open_col = i + 1;
+    i++;
+    *out = o;
+    for (;;) {
+        if (i >= len) {
+            err_set(err, FCSIM_EINPUT, r->io.name, r->line, (long)open_col,
+                    "unterminated quoted field; add the closing '\"' (a "
+                    "quoted field cannot span lines)");
+            return (size_t)-1;
+        }
+        if (t[i] == '"') {
+            if (i + 1 < len && t[i + 1] == '"') {
+                t[o++] = '"';
+                i += 2;
+                continue;
+            }
+            i++;
+            break;
+        }
+        t[o++] = t[i++];
+    }
+    t[o] = '\0';
+    r->field[r->nfields - 1].len = o - *out;
+    while (i < len && is_blank(t[i]))
+        i++;
+    if (i < len && t[i] != ',') {
+        fail(r, (long)i + 1,
+             "unexpected text after a closing quote; put a ',' between "
+             "fields",
+             err);
+        return (size_t)-1;
+    }
+    return i;
+}
+
+/* Split one line into fields, in a copy of the line; 0 or -1. */
 static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
 {
-    size_t i = 0, out = 0;
+    char *t = r->text;
+    size_t i = 0;
+    int quotes = memchr(s, '"', len) != NULL; /* most lines have none */
+    memcpy(t, s, len);
+    t[len] = '\0';
     r->nfields = 0;
+    r->line_end_col = (long)len + 1;
     for (;;) {
         csv_field *f;
-        size_t start;
-        while (i < len && is_blank(s[i]))
+        while (i < len && is_blank(t[i]))
             i++;
         if (r->nfields == FCSIM_MAX_FIELDS)
             return fail(r, (long)i + 1,
                         "too many fields (the limit is 256 per line)", err);
         f = &r->field[r->nfields++];
         f->col = (long)i + 1;
-        f->s = r->text + out;
-        start = out;
-        if (i < len && s[i] == '"') {
-            long open_col = (long)i + 1;
-            i++;
-            for (;;) {
-                if (i >= len) {
-                    err_set(err, FCSIM_EINPUT, r->io.name, r->line, open_col,
-                            "unterminated quoted field; add the closing '\"' "
-                            "(a quoted field cannot span lines)");
-                    return -1;
-                }
-                if (s[i] == '"') {
-                    if (i + 1 < len && s[i + 1] == '"') {
-                        r->text[out++] = '"';
-                        i += 2;
-                        continue;
-                    }
-                    i++;
-                    break;
-                }
-                r->text[out++] = s[i++];
-            }
-            while (i < len && is_blank(s[i]))
-                i++;
-            if (i < len && s[i] != ',')
-                return fail(r, (long)i + 1,
-                            "unexpected text after a closing quote; put a ',' "
-                            "between fields",
-                            err);
+        if (quotes && i < len && t[i] == '"') {
+            size_t start;
+            i = unquote(r, t, i, len, &start, err);
+            if (i == (size_t)-1)
+                return -1;
+            f->s = t + start;
         } else {
-            size_t end;
-            while (i < len && s[i] != ',') {
-                if (s[i] == '"')
-                    return fail(r, (long)i + 1,
-                                "stray '\"' inside an unquoted field; quote "
-                                "the whole field or remove it",
-                                err);
-                r->text[out++] = s[i++];
-            }
-            end = out;
-            while (end > start && is_blank(r->text[end - 1]))
-                end--;
-            out = end;
+            const char *comma = memchr(t + i, ',', len - i);
+            size_t end = comma ? (size_t)(comma - t) : len;
+            const char *q = quotes ? memchr(t + i, '"', end - i) : NULL;
+            size_t e = end;
+            if (q)
+                return fail(r, (long)(q - t) + 1,
+                            "stray '\"' inside an unquoted field; quote the "
+                            "whole field or remove it",
+                            err);
+            while (e > i && is_blank(t[e - 1]))
+                e--;
+            t[e] = '\0';
+            f->s = t + i;
+            f->len = e - i;
+            i = end;
         }
-        f->len = out - start;
-        r->text[out++] = '\0';
         if (i >= len)
-            break;
-        i++; /* the comma */
+            return 0;
+        t[i++] = '\0'; /* the comma */
     }
-    r->line_end_col = (long)len + 1;
-    return 0;
 }
 
 int csv_next(csv_reader *r, fcsim_error *err)

@@ -20,3 +20,12 @@ double driveline_turbine_torque(const driveline_params *p, double i,
 {
     return force * p->radius / (i * p->eff);
 }
+
+driveline_gear driveline_prepare(const driveline_params *p, char gear)
+{
+    double i = driveline_ratio(p, gear);
+    driveline_gear g;
+    g.rpm_per_mps = driveline_turbine_rpm(p, i, 1);
+    g.nm_per_n = driveline_turbine_torque(p, i, 1);
+    return g;
+}

@@ -9,6 +9,15 @@ typedef struct driveline_params {
     double radius;     /* wheel radius, m */
 } driveline_params;
 
+/* What one gear turns into at the turbine, prepared once. */
+typedef struct driveline_gear {
+    double rpm_per_mps; /* turbine rpm per m/s of vehicle speed */
+    double nm_per_n;    /* turbine torque per N of wheel force (traction) */
+} driveline_gear;
+
+/* The factors of gear 'F' or 'R'. */
+driveline_gear driveline_prepare(const driveline_params *p, char gear);
+
 /* Overall ratio for gear 'F' or 'R'. */
 double driveline_ratio(const driveline_params *p, char gear);
 

@@ -16,6 +16,7 @@ void curve_free(curve *c)
 {
     free(c->x);
     free(c->y);
+    free(c->ix);
     memset(c, 0, sizeof *c);
 }
 
@@ -24,6 +25,8 @@ void grid_free(grid *g)
     free(g->x);
     free(g->y);
     free(g->z);
+    free(g->ix);
+    free(g->iy);
     memset(g, 0, sizeof *g);
 }
 
@@ -58,6 +61,11 @@ fcsim_status fullload_load(const char *path, const fcsim_memfs *fs, curve *c,
     c->y = t.col[1];
     t.col[0] = t.col[1] = NULL;
     csvtab_free(&t);
+    c->ix = table_inverse_widths(c->x, c->n);
+    if (!c->ix) {
+        curve_free(c);
+        return err_nomem(err, path);
+    }
     return FCSIM_OK;
 fail:
     csvtab_free(&t);
@@ -219,6 +227,12 @@ fcsim_status fuelmap_load(const char *path, const fcsim_memfs *fs,
     }
     if (fill_grid(&t, vc, &m->g, err) < 0)
         goto fail;
+    m->g.ix = table_inverse_widths(m->g.x, m->g.nx);
+    m->g.iy = table_inverse_widths(m->g.y, m->g.ny);
+    if (!m->g.ix || !m->g.iy) {
+        err_nomem(err, path);
+        goto fail;
+    }
     csvtab_free(&t);
     return FCSIM_OK;
 fail:
@@ -236,6 +250,7 @@ int fuelmap_rate_grid(const fuelmap *m, double idle_rpm,
     out->x = malloc(out->nx * sizeof *out->x);
     out->y = malloc(ny * sizeof *out->y);
     out->z = malloc(out->nx * ny * sizeof *out->z);
+    out->ix = out->iy = NULL;
     if (!out->x || !out->y || !out->z) {
         grid_free(out);
         return -1;
@@ -249,6 +264,12 @@ int fuelmap_rate_grid(const fuelmap *m, double idle_rpm,
         for (j = 0; j < m->g.ny; j++)
             out->z[i * ny + j + 1] =
                 m->g.z[i * m->g.ny + j] * m->g.y[j] * w / 1000;
+    }
+    out->ix = table_inverse_widths(out->x, out->nx);
+    out->iy = table_inverse_widths(out->y, out->ny);
+    if (!out->ix || !out->iy) {
+        grid_free(out);
+        return -1;
     }
     return 0;
 }

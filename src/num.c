@@ -10,39 +10,10 @@
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 
-/* Length of the decimal-number prefix of s[0..len), 0 if none. */
-static size_t scan_decimal(const char *s, size_t len)
-{
-    size_t i = 0, digits = 0;
-    if (i < len && (s[i] == '+' || s[i] == '-'))
-        i++;
-    while (i < len && is_digit(s[i])) {
-        i++;
-        digits++;
-    }
-    if (i < len && s[i] == '.') {
-        i++;
-        while (i < len && is_digit(s[i])) {
-            i++;
-            digits++;
-        }
-    }
-    if (digits == 0)
-        return 0;
-    if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-        size_t j = i + 1, ed = 0;
-        if (j < len && (s[j] == '+' || s[j] == '-'))
-            j++;
-        while (j < len && is_digit(s[j])) {
-            j++;
-            ed++;
-        }
-        if (ed == 0)
-            return 0;
-        i = j;
-    }
-    return i;
-}
+/* Exact powers of ten (10^22 is the largest exactly representable). */
+static const double pow10_exact[23] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 /* Non-zero when s is "inf", "infinity" or "nan" with an optional sign. */
 static int spelled_nonfinite(const char *s, size_t len)
@@ -64,25 +35,83 @@ static int spelled_nonfinite(const char *s, size_t len)
     return 0;
 }
 
+
+/* Scan s[0..len) as a decimal number in one pass: 1 and *out when the
+ * text is a decimal and the fast path applies (digits below 2^53 and a
+ * decimal exponent in [-22, 22]: m * 10^e, or m / 10^-e, is then one
+ * correctly rounded operation on exact operands -- the same double as
+ * strtod); 0 when it is a decimal that needs strtod; -1 when it is not a
+ * decimal number at all. */
+static int scan_number(const char *s, size_t len, double *out)
+{
+    size_t i = 0, start, digits;
+    unsigned long long m = 0;
+    int neg = 0, exp10 = 0;
+    if (s[0] == '+' || s[0] == '-')
+        neg = s[i++] == '-';
+    start = i;
+    for (; i < len && is_digit(s[i]); i++) /* may wrap past 19 digits: */
+        m = m * 10 + (unsigned)(s[i] - '0'); /* then strtod decides */
+    digits = i - start;
+    if (i < len && s[i] == '.') {
+        size_t f = ++i;
+        for (; i < len && is_digit(s[i]); i++)
+            m = m * 10 + (unsigned)(s[i] - '0');
+        digits += i - f;
+        exp10 = -(int)(i - f);
+    }
+    if (digits == 0)
+        return -1;
+    if (i < len && (s[i] == 'e' || s[i] == 'E')) {
+        int e = 0, eneg = 0;
+        size_t f;
+        i++;
+        if (i < len && (s[i] == '+' || s[i] == '-'))
+            eneg = s[i++] == '-';
+        for (f = i; i < len && is_digit(s[i]); i++)
+            if (e < 10000)
+                e = e * 10 + (s[i] - '0');
+        if (i == f)
+            return -1;
+        exp10 += eneg ? -e : e;
+    }
+    if (i != len)
+        return -1;
+    if (digits > 19 || m > (1ULL << 53) || exp10 < -22 || exp10 > 22)
+        return 0;
+    *out = exp10 < 0 ? (double)m / pow10_exact[-exp10]
+                     : (double)m * pow10_exact[exp10];
+    if (neg)
+        *out = -*out;
+    return 1;
+}
+
 num_result num_parse(const char *s, size_t len, double *out)
 {
     char tmp[NUM_TEXT_MAX + 1];
     double v;
-    while (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
-        s++;
-        len--;
+    int r;
+    if (len > 0 && (s[0] == ' ' || s[0] == '\t' || s[len - 1] == ' ' ||
+                    s[len - 1] == '\t')) {
+        while (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
+            s++;
+            len--;
+        }
+        while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t'))
+            len--;
     }
-    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t'))
-        len--;
     if (len == 0)
         return NUM_EMPTY;
-    if (scan_decimal(s, len) != len || len > NUM_TEXT_MAX)
+    r = scan_number(s, len, &v);
+    if (r < 0 || len > NUM_TEXT_MAX)
         return spelled_nonfinite(s, len) ? NUM_NONFINITE : NUM_SYNTAX;
-    memcpy(tmp, s, len);
-    tmp[len] = '\0';
-    v = strtod(tmp, NULL);
-    if (!isfinite(v))
-        return NUM_NONFINITE;
+    if (r == 0) {
+        memcpy(tmp, s, len);
+        tmp[len] = '\0';
+        v = strtod(tmp, NULL);
+        if (!isfinite(v))
+            return NUM_NONFINITE;
+    }
     *out = v;
     return NUM_OK;
 }
@@ -128,18 +157,10 @@ size_t num_shortest(char *buf, size_t size, double x)
     return (size_t)snprintf(buf, size, "%s", tmp);
 }
 
-size_t num_fixed(char *buf, double x, int decimals)
+size_t num_fixed_printf(char *buf, double x, int decimals)
 {
     char tmp[NUM_FIXED_MAX + 400];
     int n, i, zero = 1;
-    if (!isfinite(x)) {
-        memcpy(buf, "nan", 3);
-        return 3;
-    }
-    if (decimals < 0)
-        decimals = 0;
-    if (decimals > 17)
-        decimals = 17;
     n = snprintf(tmp, sizeof tmp, "%.*f", decimals, x);
     if (n < 0)
         n = 0;
@@ -159,4 +180,9 @@ size_t num_fixed(char *buf, double x, int decimals)
     }
     memcpy(buf, tmp, (size_t)n);
     return (size_t)n;
+}
+
+size_t num_fixed(char *buf, double x, int decimals)
+{
+    return num_fixed_inline(buf, x, decimals);
 }

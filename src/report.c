@@ -267,18 +267,18 @@ size_t fcsim_format_step_header(char *buf, size_t size)
 
 static const char *const mode_names[] = {"stop",  "stall", "drive",
                                          "creep", "brake", "neutral"};
+static const unsigned char mode_len[] = {4, 5, 5, 5, 5, 7};
 
 /* Append one fixed-decimal value and a comma. */
 static char *put_fixed(char *p, double x, int decimals)
 {
-    p += num_fixed(p, x, decimals);
+    p += num_fixed_inline(p, x, decimals);
     *p++ = ',';
     return p;
 }
 
-static char *put_str(char *p, const char *s)
+static char *put_str(char *p, const char *s, size_t n)
 {
-    size_t n = strlen(s);
     memcpy(p, s, n);
     return p + n;
 }
@@ -287,33 +287,32 @@ static char *put_flags(char *p, unsigned flags)
 {
     static const char *const names[] = {"overload", "overspeed", "neutral",
                                         "lift"};
+    static const unsigned char len[] = {8, 9, 7, 4};
     unsigned k;
     int first = 1;
-    for (k = 0; k < 4; k++)
+    for (k = 0; flags && k < 4; k++)
         if (flags & (1u << k)) {
             if (!first)
                 *p++ = '|';
-            p = put_str(p, names[k]);
+            p = put_str(p, names[k], len[k]);
             first = 0;
         }
     return p;
 }
 
-size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *s)
+#define STEP_ROW_MAX (17 * (NUM_FIXED_MAX + 1) + 64)
+
+/* One row into p (room for STEP_ROW_MAX bytes); the end. */
+static char *step_row(char *p, const fcsim_step *s)
 {
-    char line[24 * NUM_FIXED_MAX + 64], *p = line;
-    sbuf b;
-    unsigned mode = (unsigned)s->mode;
-    b.buf = buf;
-    b.size = size;
-    b.len = 0;
+    unsigned mode = (unsigned)s->mode < 6 ? (unsigned)s->mode : 0;
     p = put_fixed(p, s->time_s, 3);
     p = put_fixed(p, s->speed_kmh, 4);
     p = put_fixed(p, s->accel_mps2, 4);
     p = put_fixed(p, s->distance_m, 3);
     *p++ = s->gear;
     *p++ = ',';
-    p = put_str(p, mode_names[mode < 6 ? mode : 0]);
+    p = put_str(p, mode_names[mode], mode_len[mode]);
     *p++ = ',';
     p = put_fixed(p, s->wheel_force_n, 2);
     p = put_fixed(p, s->wheel_kw, 4);
@@ -330,6 +329,22 @@ size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *s)
     p = put_fixed(p, s->fuel_g, 5);
     p = put_flags(p, s->flags);
     *p++ = '\n';
-    sb_add(&b, line, (size_t)(p - line));
+    return p;
+}
+
+size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *s)
+{
+    char line[STEP_ROW_MAX], *end;
+    sbuf b;
+    if (buf && size > STEP_ROW_MAX) { /* room: write in place */
+        end = step_row(buf, s);
+        *end = '\0';
+        return (size_t)(end - buf);
+    }
+    b.buf = buf;
+    b.size = size;
+    b.len = 0;
+    end = step_row(line, s);
+    sb_add(&b, line, (size_t)(end - line));
     return sb_end(&b);
 }

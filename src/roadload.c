@@ -2,12 +2,12 @@
 #include "roadload.h"
 
 void roadload_eval(const roadload_params *p, double v0, double v1, double dt,
-                   double cos_a, double sin_a, roadload *out)
+                   double a, double cos_a, double sin_a, roadload *out)
 {
     double v = 0.5 * (v0 + v1);
-    double a = (v1 - v0) / dt;
     double mg = p->mass * p->g;
-    double f_roll = v > 0 ? p->f0 * (1 + v * v / 1500) * mg * cos_a : 0;
+    double f_roll =
+        v > 0 ? p->f0 * (1 + v * v * (1.0 / 1500)) * mg * cos_a : 0;
     double f_aero = p->half_rho_cda * v * v;
     double f_grade = mg * sin_a;
     double f_acc = p->phi * p->mass * a;

@@ -16,10 +16,10 @@ typedef struct roadload {
     double e_roll, e_aero, e_grade, e_tow, e_kin; /* J over the interval */
 } roadload;
 
-/* Forces at the mean speed v = (v0+v1)/2 and acceleration (v1-v0)/dt,
- * and each resistance's energy (force*v*dt; kinetic as
+/* Forces at the mean speed v = (v0+v1)/2 and acceleration a =
+ * (v1-v0)/dt, and each resistance's energy (force*v*dt; kinetic as
  * 0.5*phi*m*(v1^2 - v0^2)).  Rolling and towing act only while moving. */
 void roadload_eval(const roadload_params *p, double v0, double v1, double dt,
-                   double cos_a, double sin_a, roadload *out);
+                   double a, double cos_a, double sin_a, roadload *out);
 
 #endif

@@ -34,7 +34,9 @@
 typedef struct model {
     roadload_params road;
     driveline_params line;
+    driveline_gear fwd, rev;
     hyd_params hyd;
+    double hyd_nm_per_kw;   /* shaft torque * rad/s per kW at the outlet */
     aux_params aux;
     const tc_table *tc;
     double tc_factor;   /* capacity factor applied to mp1000 */
@@ -78,6 +80,8 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
     m->line.ratio_rev = rev * i_axle;
     m->line.eff = p->driveline_gearbox_efficiency * p->driveline_axle_efficiency;
     m->line.radius = p->vehicle_wheel_radius_m;
+    m->fwd = driveline_prepare(&m->line, 'F');
+    m->rev = driveline_prepare(&m->line, 'R');
     m->hyd.disp_cc = p->hydraulics_pump_displacement_cc;
     m->hyd.eta_v = p->hydraulics_volumetric_efficiency;
     m->hyd.eta_hm = p->hydraulics_hydromechanical_efficiency;
@@ -90,7 +94,8 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
                                             p->hydraulics_lift_efficiency);
     m->hyd.lift_rpm = p->hydraulics_lift_rpm;
     m->hyd.steer_kw = p->hydraulics_steer_kw;
-    m->aux.rated_rpm = p->engine_rated_rpm;
+    m->hyd_nm_per_kw = hyd_shaft_torque(&m->hyd, 1, 1);
+    m->aux.per_rpm = 1 / p->engine_rated_rpm;
     m->aux.fan_kw = p->auxiliaries_fan_kw_at_rated;
     m->aux.tpump_kw = p->auxiliaries_transmission_pump_kw_at_rated;
     m->aux.const_kw = p->auxiliaries_alternator_kw + p->auxiliaries_other_kw;
@@ -147,7 +152,7 @@ typedef struct run {
 } run;
 
 typedef struct interval {
-    double dt, v, a;
+    double dt, inv_dt, v, a;
     char gear;
     roadload rl;
     double n_t, w_t;        /* turbine speed rpm, rad/s */
@@ -156,7 +161,7 @@ typedef struct interval {
     double floor;           /* engine speed floor, rpm */
     unsigned flags;
     fcsim_mode mode;
-    double n_e, w_e;        /* engine speed */
+    double n_e, w_e, inv_w; /* engine speed, rpm, rad/s, 1/(rad/s) */
     double nu, t_pump, t_turb;
     double hyd_kw, t_hyd, aux_kw, t_aux, t_inertia, t_e;
     double fuel_rate;       /* g/h */
@@ -171,8 +176,9 @@ static void step_motion(const cycle_row *a, const cycle_row *b,
                         interval *iv)
 {
     iv->dt = b->t - a->t;
+    iv->inv_dt = 1 / iv->dt;
     iv->v = 0.5 * (a->v + b->v);
-    iv->a = (b->v - a->v) / iv->dt;
+    iv->a = (b->v - a->v) * iv->inv_dt;
     iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
     iv->flags = 0;
 }
@@ -181,7 +187,8 @@ static void step_motion(const cycle_row *a, const cycle_row *b,
 static void step_roadload(const model *m, const cycle_row *a,
                           const cycle_row *b, interval *iv)
 {
-    roadload_eval(&m->road, a->v, b->v, iv->dt, b->cos_a, b->sin_a, &iv->rl);
+    roadload_eval(&m->road, a->v, b->v, iv->dt, iv->a, b->cos_a, b->sin_a,
+                  &iv->rl);
 }
 
 /* The floor moves from the last engine speed by at most the rate limits;
@@ -247,7 +254,7 @@ static void converter_held(run *r, interval *iv)
 static void step_converter(run *r, interval *iv)
 {
     const model *m = r->m;
-    double i;
+    const driveline_gear *g;
     iv->traction = 0;
     iv->n_t = iv->w_t = iv->t_req = 0;
     iv->nu = iv->t_pump = iv->t_turb = 0;
@@ -258,13 +265,13 @@ static void step_converter(run *r, interval *iv)
             iv->flags |= FCSIM_FLAG_NEUTRAL;
         return;
     }
-    i = driveline_ratio(&m->line, iv->gear);
+    g = iv->gear == 'R' ? &m->rev : &m->fwd;
     if (!(iv->v > 0)) {
         iv->mode = FCSIM_MODE_STALL;
         converter_held(r, iv);
         return;
     }
-    iv->n_t = driveline_turbine_rpm(&m->line, i, iv->v);
+    iv->n_t = g->rpm_per_mps * iv->v;
     iv->w_t = iv->n_t * RPM_TO_RAD;
     if (!(iv->rl.force > 0)) {
         iv->mode = FCSIM_MODE_BRAKE;
@@ -272,7 +279,7 @@ static void step_converter(run *r, interval *iv)
         return;
     }
     iv->traction = 1;
-    iv->t_req = driveline_turbine_torque(&m->line, i, iv->rl.force);
+    iv->t_req = g->nm_per_n * iv->rl.force;
     {
         tc_point pt;
         /* a table scaled by f carries T at the point where the unscaled
@@ -297,16 +304,17 @@ static void step_hydraulics(const run *r, const cycle_row *b, interval *iv)
 {
     const model *m = r->m;
     iv->w_e = iv->n_e * RPM_TO_RAD;
+    iv->inv_w = 1 / iv->w_e;
     iv->hyd_kw = r->has_hyd ? b->hyd_kw
                             : hyd_power_kw(&m->hyd, iv->n_e, b->lift, b->steer);
-    iv->t_hyd = hyd_shaft_torque(&m->hyd, iv->hyd_kw, iv->w_e);
+    iv->t_hyd = iv->hyd_kw * m->hyd_nm_per_kw * iv->inv_w;
 }
 
 /* Fan, charge pump, alternator and other crank loads. */
 static void step_auxiliaries(const run *r, interval *iv)
 {
     iv->aux_kw = aux_power_kw(&r->m->aux, iv->n_e);
-    iv->t_aux = iv->aux_kw * 1000 / iv->w_e;
+    iv->t_aux = iv->aux_kw * 1000 * iv->inv_w;
 }
 
 /* Engine torque, limits and fuel. */
@@ -314,7 +322,7 @@ static void step_engine(run *r, interval *iv)
 {
     const model *m = r->m;
     double t_max, t_fuel;
-    iv->t_inertia = m->inertia * (iv->w_e - r->w_prev) / iv->dt;
+    iv->t_inertia = m->inertia * (iv->w_e - r->w_prev) * iv->inv_dt;
     iv->t_e = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
     t_max = curve_eval(m->full_load, iv->n_e, &r->c_fl);
     t_fuel = iv->t_e;

@@ -22,6 +22,7 @@ typedef struct curve {
     size_t n;
     double *x;
     double *y;
+    double *ix;   /* 1/(x[i+1] - x[i]), or NULL (then divided per lookup) */
 } curve;
 
 double curve_eval(const curve *c, double x, size_t *cache);
@@ -33,7 +34,11 @@ typedef struct grid {
     double *x;
     double *y;
     double *z;
+    double *ix, *iy; /* inverse cell widths, or NULL */
 } grid;
+
+/* Inverse interval widths of x[0..n) in a new array; NULL = no memory. */
+double *table_inverse_widths(const double *x, size_t n);
 
 double grid_eval(const grid *g, double x, double y, size_t *cx, size_t *cy);
 

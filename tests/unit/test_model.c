@@ -13,7 +13,7 @@ TEST(roadload_each_term)
     roadload_params p = {8510, 0.01, 9.81, 0.5 * 1.2 * 0.8 * 2.7, 1.035, 0};
     roadload r;
     double c = 0.9987523388778446, s = 0.04993761694389224;
-    roadload_eval(&p, 2, 3, 0.5, c, s, &r);
+    roadload_eval(&p, 2, 3, 0.5, 2, c, s, &r);
     /* mean speed 2.5 m/s: roll = 0.01*(1 + 6.25/1500)*8510*9.81*c */
     CHECK_REL(r.e_roll, 837.263536375304 * 2.5 * 0.5, 1e-13);
     CHECK_REL(r.e_aero, 8.1 * 2.5 * 0.5, 1e-13);
@@ -30,11 +30,11 @@ TEST(roadload_standstill_and_towing)
 {
     roadload_params p = {1000, 0.02, 10, 1, 1, 500};
     roadload r;
-    roadload_eval(&p, 0, 0, 1, 1, 0, &r);
+    roadload_eval(&p, 0, 0, 1, 0, 1, 0, &r);
     CHECK(r.force == 0 && r.e_roll == 0 && r.e_tow == 0 && r.e_kin == 0);
     /* 10 m/s constant: roll = 0.02*(1 + 100/1500)*10000 = 213.33 N,
      * aero 100 N, tow 500 N */
-    roadload_eval(&p, 10, 10, 2, 1, 0, &r);
+    roadload_eval(&p, 10, 10, 2, 0, 1, 0, &r);
     CHECK_REL(r.force, 0.02 * (1 + 100.0 / 1500) * 10000 + 100 + 500, 1e-14);
     CHECK_REL(r.e_tow, 500 * 10 * 2, 1e-14);
     CHECK_REL(r.e_aero, 100 * 20, 1e-14);
@@ -78,7 +78,7 @@ TEST(hydraulics_lift_standby_steer)
 
 TEST(auxiliaries_laws)
 {
-    aux_params a = {2400, 2.2, 0.9, 0.57};
+    aux_params a = {1.0 / 2400, 2.2, 0.9, 0.57};
     CHECK_REL(aux_power_kw(&a, 2400), 2.2 + 0.9 + 0.57, 1e-15);
     /* half speed: fan / 8, pump / 2 */
     CHECK_REL(aux_power_kw(&a, 1200), 2.2 / 8 + 0.45 + 0.57, 1e-15);

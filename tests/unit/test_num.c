@@ -91,3 +91,78 @@ TEST(num_fixed_matches_printf_without_negative_zero)
     buf[n] = '\0';
     CHECK(n <= NUM_FIXED_MAX && strchr(buf, 'e') != NULL);
 }
+
+static unsigned long long rnd(unsigned long long *s)
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return *s >> 11;
+}
+
+/* The fast parse equals strtod bit for bit on random decimal texts. */
+TEST(num_parse_equals_strtod)
+{
+    unsigned long long seed = 7;
+    char t[64];
+    int i;
+    for (i = 0; i < 200000; i++) {
+        int nd = 1 + (int)(rnd(&seed) % 20), point = (int)(rnd(&seed) % 22);
+        int k, n = 0;
+        double got = 0, want;
+        if (rnd(&seed) % 4 == 0)
+            t[n++] = '-';
+        for (k = 0; k < nd; k++) {
+            if (k == point)
+                t[n++] = '.';
+            t[n++] = (char)('0' + rnd(&seed) % 10);
+        }
+        if (rnd(&seed) % 3 == 0)
+            n += snprintf(t + n, sizeof t - (size_t)n, "e%d",
+                          (int)(rnd(&seed) % 60) - 30);
+        t[n] = '\0';
+        want = strtod(t, NULL);
+        CHECK(num_parse(t, (size_t)n, &got) == NUM_OK);
+        CHECK(memcmp(&got, &want, sizeof got) == 0);
+        if (memcmp(&got, &want, sizeof got) != 0) {
+            fprintf(stderr, "  text %s\n", t);
+            break;
+        }
+    }
+}
+
+/* The fast fixed formatter equals printf (minus negative zero) on random
+ * values, exact ties and near-ties. */
+TEST(num_fixed_equals_printf)
+{
+    unsigned long long seed = 11;
+    char a[NUM_FIXED_MAX + 1], b[NUM_FIXED_MAX + 400];
+    int i;
+    for (i = 0; i < 300000; i++) {
+        int d = (int)(rnd(&seed) % 8);
+        double x;
+        size_t n;
+        int m;
+        switch (i % 4) {
+        case 0: /* any magnitude */
+            x = ((double)rnd(&seed) / 9007199254740992.0 - 0.5) *
+                pow(10, (double)(rnd(&seed) % 26) - 12);
+            break;
+        case 1: /* an exact tie k + 0.5 at 10^-d */
+            x = ((double)(rnd(&seed) % 100000) + 0.5) / pow(10, d);
+            break;
+        case 2: /* a short decimal, as cycles hold */
+            x = (double)(rnd(&seed) % 10000000) / 1000;
+            break;
+        default: /* next to a short decimal */
+            x = nextafter((double)(rnd(&seed) % 100000) / 8, 1e9);
+            break;
+        }
+        n = num_fixed(a, x, d);
+        a[n] = '\0';
+        m = snprintf(b, sizeof b, "%.*f", d, x);
+        if (m > 0 && b[0] == '-' && strspn(b + 1, "0.") == (size_t)m - 1)
+            memmove(b, b + 1, (size_t)m); /* printf's "-0.00" */
+        CHECK_STR(a, b);
+        if (strcmp(a, b) != 0)
+            break;
+    }
+}

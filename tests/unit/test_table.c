@@ -1,4 +1,6 @@
 /* test_table.c -- cached lookup against binary search; interpolation. */
+#include <stdlib.h>
+
 #include "check.h"
 #include "table.h"
 
@@ -38,7 +40,7 @@ TEST(table_find_equals_binary_search)
 TEST(curve_interpolates_and_clamps)
 {
     double x[] = {0, 1, 3}, y[] = {10, 20, 0};
-    curve c = {3, x, y};
+    curve c = {3, x, y, NULL};
     size_t k = 0;
     CHECK_REL(curve_eval(&c, 0.5, &k), 15, 1e-15);
     CHECK_REL(curve_eval(&c, 2, &k), 10, 1e-15);
@@ -46,13 +48,19 @@ TEST(curve_interpolates_and_clamps)
     CHECK(curve_eval(&c, -1, &k) == 10);
     CHECK(curve_eval(&c, 9, &k) == 0);
     CHECK(curve_eval(&c, 1, &k) == 20);
+    /* with prepared inverse widths: the same values */
+    c.ix = table_inverse_widths(x, 3);
+    CHECK_REL(curve_eval(&c, 0.5, &k), 15, 1e-15);
+    CHECK_REL(curve_eval(&c, 2, &k), 10, 1e-15);
+    CHECK(curve_eval(&c, 9, &k) == 0);
+    free(c.ix);
 }
 
 TEST(grid_reproduces_nodes_and_bilinear_midpoints)
 {
     double x[] = {1000, 2000, 4000}, y[] = {0, 50, 100};
     double z[9];
-    grid g = {3, 3, x, y, z};
+    grid g = {3, 3, x, y, z, NULL, NULL};
     size_t i, j, cx = 0, cy = 0;
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
