@@ -33,7 +33,11 @@ static int check_values(const csvtab *t, fcsim_error *err)
                        "the first speed_ratio must be 0 (stall); add the "
                        "stall row"),
                -1;
-    if (csvtab_increasing(t, 0, "speed_ratio", err) < 0)
+    if (csvtab_increasing(t, 0, "speed_ratio", err) < 0 ||
+        csvtab_range(t, 0, "speed_ratio", 0, 100, "converter table", err) < 0 ||
+        csvtab_range(t, 1, "torque_ratio", -100, 100, "converter table",
+                     err) < 0 ||
+        csvtab_range(t, 2, "mp1000_nm", -1e6, 1e6, "converter table", err) < 0)
         return -1;
     for (i = 0; i < t->rows; i++)
         if (!(t->col[1][i] > 0))

@@ -137,3 +137,17 @@ int csvtab_increasing(const csvtab *t, size_t c, const char *name,
         }
     return 0;
 }
+
+int csvtab_range(const csvtab *t, size_t c, const char *name, double lo,
+                 double hi, const char *what, fcsim_error *err)
+{
+    size_t i;
+    for (i = 0; t->col[c] && i < t->rows; i++)
+        if (!(t->col[c][i] >= lo && t->col[c][i] <= hi)) {
+            err_set(err, FCSIM_EINPUT, t->path, t->line[i], t->colpos[c][i],
+                    "%s %g is outside [%g, %g], the range of a %s", name,
+                    t->col[c][i], lo, hi, what);
+            return -1;
+        }
+    return 0;
+}

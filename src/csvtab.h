@@ -25,6 +25,10 @@ fcsim_status csvtab_read(const char *path, const fcsim_memfs *fs,
 
 void csvtab_free(csvtab *t);
 
+/* Check that every value of column c lies in [lo, hi]; 0 or -1. */
+int csvtab_range(const csvtab *t, size_t c, const char *name, double lo,
+                 double hi, const char *what, fcsim_error *err);
+
 /* Check that column c strictly increases; 0 or -1 (err names the row). */
 int csvtab_increasing(const csvtab *t, size_t c, const char *name,
                       fcsim_error *err);

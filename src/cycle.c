@@ -99,11 +99,24 @@ static int parse_time(cycle_reader *r, cycle_row *row, fcsim_error *err)
     if (csv_number(&r->csv, (size_t)r->col[CC_TIME], "time_s", &row->t, err) <
         0)
         return -1;
+    if (!(row->t >= -1e10 && row->t <= 1e10)) {
+        err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
+                "time_s %g is out of range [-1e10, 1e10] s", row->t);
+        return -1;
+    }
     if (r->have_prev && !(row->t > r->prev_t)) {
         err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
                 "time_s %g does not increase (line %ld has %g); times must "
                 "increase strictly",
                 row->t, r->prev_line, r->prev_t);
+        return -1;
+    }
+    /* 1 us, less a margin for the rounding of decimal times */
+    if (r->have_prev && !(row->t - r->prev_t >= 0.999999e-6)) {
+        err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
+                "time_s %g is less than 1 microsecond after line %ld; the "
+                "shortest time step is 1e-6 s",
+                row->t, r->prev_line);
         return -1;
     }
     return 0;

@@ -47,7 +47,10 @@ fcsim_status fullload_load(const char *path, const fcsim_memfs *fs, curve *c,
     memset(c, 0, sizeof *c);
     if (st != FCSIM_OK)
         return st;
-    if (csvtab_increasing(&t, 0, "speed_rpm", err) < 0)
+    if (csvtab_increasing(&t, 0, "speed_rpm", err) < 0 ||
+        csvtab_range(&t, 0, "speed_rpm", 0, 1e5, "full-load curve", err) < 0 ||
+        csvtab_range(&t, 1, "torque_nm", -1e5, 1e5, "full-load curve", err) <
+            0)
         goto fail;
     for (i = 0; i < t.rows; i++)
         if (t.col[1][i] < 0) {
@@ -212,6 +215,10 @@ fcsim_status fuelmap_load(const char *path, const fcsim_memfs *fs,
     }
     vc = t.col[2] ? 2 : 3;
     m->is_bsfc = vc == 3;
+    if (csvtab_range(&t, 0, "speed_rpm", 0, 1e5, "fuel map", err) < 0 ||
+        csvtab_range(&t, 1, "torque_nm", -1e5, 1e5, "fuel map", err) < 0 ||
+        csvtab_range(&t, vc, names[vc], -1e8, 1e8, "fuel map", err) < 0)
+        goto fail;
     if (check_map_values(&t, vc, m->is_bsfc, err) < 0)
         goto fail;
     m->g.x = distinct(t.col[0], t.rows, &m->g.nx);

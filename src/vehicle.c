@@ -381,10 +381,11 @@ static int parse_number(int id, const char *text, const loc *l, double *out,
     if (x < d->info.lo || (d->info.lo_open && x == d->info.lo) ||
         x > d->info.hi || (d->info.hi_open && x == d->info.hi)) {
         err_set(err, FCSIM_EINPUT, l->path, l->line, l->col,
-                "[%s] %s = %g is out of range; it must be %s %s (%s)",
+                "[%s] %s = %g is out of range; it must be %s%s%s (%s)",
                 d->info.section, d->info.key, x,
-                range_text(d, range, sizeof range), d->info.unit,
-                d->info.help);
+                range_text(d, range, sizeof range),
+                strcmp(d->info.unit, "-") ? " " : "",
+                strcmp(d->info.unit, "-") ? d->info.unit : "", d->info.help);
         return -1;
     }
     *out = x;

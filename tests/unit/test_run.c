@@ -397,14 +397,16 @@ TEST(run_extreme_inputs_stay_finite)
                                         "engine.max_rpm=1e5", NULL};
     static const char *const hydro[] = {"hydraulics.pump_displacement_cc=1e5",
                                         "hydraulics.lifted_mass_kg=1e6",
-                                        "hydraulics.lift_area_cm2=1e-3",
-                                        "hydraulics.volumetric_efficiency=1e-9",
-                                        "hydraulics.hydromechanical_efficiency=1e-9",
+                                        "hydraulics.lift_area_cm2=0.01",
+                                        "hydraulics.volumetric_efficiency=0.01",
+                                        "hydraulics.hydromechanical_efficiency=0.01",
+                                        "driveline.axle_efficiency=0.01",
                                         "auxiliaries.fan_kw_at_rated=1e4", NULL};
     static const char tiny_dt[] = "time_s,speed_kmh,gear,lift_mps\n"
-                                  "0,0,N,0\n1e-9,0.001,F,0\n2e-9,1000,F,10\n"
-                                  "3e-9,0,R,-10\n1,1000,R,0\n1.000000001,0,N,10\n"
-                                  "2,1e-300,F,0\n3,1e-300,F,0\n";
+                                  "0,0,N,0\n1e-6,0.001,F,0\n2e-6,1000,F,10\n"
+                                  "3e-6,0,R,-10\n1,1000,R,0\n1.000001,0,N,10\n"
+                                  "2,1e-300,F,0\n3,1e-300,F,0\n"
+                                  "1e10,1000,F,10\n";
     static const char grades[] = "time_s,speed_kmh,grade_pct\n0,5,100\n"
                                  "1,5,-100\n2,0,100\n3,999,-100\n4,0,0\n";
     const char *const *sets[] = {heavy, light, hydro, NULL};

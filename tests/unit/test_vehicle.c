@@ -77,7 +77,7 @@ TEST(vehicle_values_are_validated_with_location)
     CHECK_HAS(err.text, "d/v.ini:2:11: [vehicle] mass_kg = -5 is out of range");
     CHECK(load("[driveline]\naxle_efficiency = 1.2\n", &v, &err) ==
           FCSIM_EINPUT);
-    CHECK_HAS(err.text, "must be (0, 1]");
+    CHECK_HAS(err.text, "must be [0.01, 1] (drive-axle efficiency");
     CHECK(load("[vehicle]\nmass_kg = 12 kg\n", &v, &err) == FCSIM_EINPUT);
     CHECK_HAS(err.text, "d/v.ini:2:11: [vehicle] mass_kg: '12 kg' is not a "
                         "decimal number");
