@@ -157,19 +157,27 @@ fail:
     return err->status;
 }
 
-/* Root w of a*w^2 + b*w + c = 0 in [lo, hi] (one exists), computed with
- * the cancellation-free pair of formulas. */
+/* The root w of a*w^2 + b*w + c in [lo, hi], where the polynomial is
+ * positive at lo and not positive at hi: the larger root when a < 0
+ * (concave), the smaller when a > 0, -c/b when a = 0; computed with the
+ * cancellation-free pair q = -(b + sign(b) sqrt(disc))/2, {q/a, c/q}, and
+ * clamped to [lo, hi] against rounding. */
 static double quadratic_root(double a, double b, double c, double lo,
                              double hi)
 {
     double disc = b * b - 4 * a * c;
     double q = -0.5 * (b + copysign(sqrt(disc > 0 ? disc : 0), b));
-    double r1 = q != 0 ? c / q : lo;
-    double r2 = a != 0 ? q / a : r1;
-    double d1 = r1 < lo ? lo - r1 : (r1 > hi ? r1 - hi : 0);
-    double d2 = r2 < lo ? lo - r2 : (r2 > hi ? r2 - hi : 0);
-    double r = (d1 <= d2 && r1 == r1) ? r1 : r2;
-    return r < lo ? lo : (r > hi ? hi : r);
+    double r;
+    if (a == 0) {
+        r = b != 0 ? -c / b : lo;
+    } else {
+        double x1 = q / a, x2 = q != 0 ? c / q : x1;
+        double big = x1 > x2 ? x1 : x2, small = x1 > x2 ? x2 : x1;
+        r = a < 0 ? big : small;
+    }
+    if (!(r >= lo)) /* also NaN */
+        r = lo;
+    return r > hi ? hi : r;
 }
 
 void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
@@ -186,8 +194,19 @@ void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
         j = tc->nseg - 1;
     w = quadratic_root(tc->c2[j] * s * s - t_t, tc->c1[j] * s, tc->c0[j],
                        tc->nu[j] * inv_s, tc->nu_hi[j] * inv_s);
+    if (!(w > 0)) /* a root at 0 is rounding: take the segment's end */
+        w = tc->nu_hi[j] * inv_s;
     nu = w * s;
+    if (nu < tc->nu[j])
+        nu = tc->nu[j];
+    if (nu > tc->nu_hi[j])
+        nu = tc->nu_hi[j];
     mu = tc->mu[j] + tc->mu_slope[j] * (nu - tc->nu[j]);
+    {   /* inside the segment's node values, which are positive */
+        double m0 = tc->mu[j], m1 = tc->mu[j + 1];
+        double mlo = m0 < m1 ? m0 : m1, mhi = m0 < m1 ? m1 : m0;
+        mu = mu < mlo ? mlo : (mu > mhi ? mhi : mu);
+    }
     out->nu = nu;
     out->mu = mu;
     out->n_pump = 1000 / w;

@@ -128,11 +128,13 @@ int csvtab_increasing(const csvtab *t, size_t c, const char *name,
 {
     size_t i;
     for (i = 1; i < t->rows; i++)
-        if (!(t->col[c][i] > t->col[c][i - 1])) {
+        if (!(t->col[c][i] - t->col[c][i - 1] >= CSVTAB_MIN_STEP)) {
             err_set(err, FCSIM_EINPUT, t->path, t->line[i], t->colpos[c][i],
-                    "%s must increase strictly down the table: %g follows %g "
-                    "(line %ld); sort the rows and remove duplicates",
-                    name, t->col[c][i], t->col[c][i - 1], t->line[i - 1]);
+                    "%s must increase strictly (by at least %g) down the "
+                    "table: %g follows %g (line %ld); sort the rows and "
+                    "remove duplicates",
+                    name, CSVTAB_MIN_STEP, t->col[c][i], t->col[c][i - 1],
+                    t->line[i - 1]);
             return -1;
         }
     return 0;

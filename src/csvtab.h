@@ -5,6 +5,7 @@
 #include "csv.h"
 
 #define CSVTAB_MAX_COLS 8
+#define CSVTAB_MIN_STEP 1e-6 /* least step of a table axis */
 
 typedef struct csvtab {
     size_t rows;
@@ -29,7 +30,8 @@ void csvtab_free(csvtab *t);
 int csvtab_range(const csvtab *t, size_t c, const char *name, double lo,
                  double hi, const char *what, fcsim_error *err);
 
-/* Check that column c strictly increases; 0 or -1 (err names the row). */
+/* Check that column c increases by at least CSVTAB_MIN_STEP from row to
+ * row; 0 or -1 (err names the row). */
 int csvtab_increasing(const csvtab *t, size_t c, const char *name,
                       fcsim_error *err);
 

@@ -97,6 +97,22 @@ static double *distinct(const double *v, size_t n, size_t *count)
     return d;
 }
 
+/* Refuse grid axis values closer than CSVTAB_MIN_STEP; 0 or -1. */
+static int close_values(const double *a, size_t n, const char *what,
+                        const char *path, fcsim_error *err)
+{
+    size_t i;
+    for (i = 1; i < n; i++)
+        if (a[i] - a[i - 1] < CSVTAB_MIN_STEP) {
+            err_set(err, FCSIM_EINPUT, path, 0, 0,
+                    "the fuel map has %s %.17g and %.17g, closer than %g; "
+                    "use one value",
+                    what, a[i - 1], a[i], CSVTAB_MIN_STEP);
+            return -1;
+        }
+    return 0;
+}
+
 /* Index of v in sorted a[0..n) (present by construction). */
 static size_t index_of(const double *a, size_t n, double v)
 {
@@ -232,6 +248,9 @@ fcsim_status fuelmap_load(const char *path, const fcsim_memfs *fs,
                 "the fuel map needs at least two speeds and two torques");
         goto fail;
     }
+    if (close_values(m->g.x, m->g.nx, "speeds", path, err) < 0 ||
+        close_values(m->g.y, m->g.ny, "torques", path, err) < 0)
+        goto fail;
     if (fill_grid(&t, vc, &m->g, err) < 0)
         goto fail;
     m->g.ix = table_inverse_widths(m->g.x, m->g.nx);
