@@ -73,3 +73,31 @@ install: all
 	install -m 755 $(BUILD)/fcsim $(DESTDIR)$(PREFIX)/bin/fcsim
 	install -m 644 $(BUILD)/libfcsim.a $(DESTDIR)$(PREFIX)/lib/libfcsim.a
 	install -m 644 include/fcsim.h $(DESTDIR)$(PREFIX)/include/fcsim.h
+
+# ---- fuzzing (tests/fuzz/README.md) -----------------------------------
+# `make fuzz` builds the libFuzzer targets with clang (ASan + UBSan, in
+# build-fuzz/) and runs each for FUZZ_SECONDS; `make fuzz-replay` replays
+# the committed corpora and crashers under the sanitizers.
+# $(BUILD)/fuzz_replay is the same replay built with $(CC), no sanitizers.
+FUZZ_SECONDS ?= 60
+FUZZ_NAMES := $(shell sed -n 's/^FUZZ_TARGET(\(.*\))$$/\1/p' tests/fuzz/targets.def)
+FUZZ_OBJ := $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz_%.o) $(BUILD)/obj/fuzz_common.o \
+            $(BUILD)/obj/fuzz_ref.o $(BUILD)/obj/fuzz_replay.o
+.PHONY: fuzz fuzz-replay
+fuzz:
+	FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run.sh
+
+fuzz-replay:
+	sh tests/fuzz/run.sh replay
+
+$(BUILD)/obj/fuzz_replay.o: tests/fuzz/replay.c tests/fuzz/targets.def | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -Itests/fuzz -c $< -o $@
+
+$(BUILD)/obj/fuzz_%.o: tests/fuzz/fuzz_%.c $(HEADERS) $(wildcard tests/fuzz/*.h) | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -Itests/fuzz -DLLVMFuzzerTestOneInput=fuzz_entry_$* -c $< -o $@
+
+$(BUILD)/fuzz_replay: $(FUZZ_OBJ) $(BUILD)/libfcsim.a
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
