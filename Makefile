@@ -82,7 +82,7 @@ $(BUILD)/xmlcheck: tests/tools/xmlcheck_main.c $(BUILD)/obj/test_xmlcheck.o
 	@echo "  LINK    $@"
 	@$(CC) $(ALL_CFLAGS) -Itests/unit $^ -o $@
 
-test: $(BUILD)/xmlcheck
+test: $(BUILD)/xmlcheck $(BUILD)/fuzz_replay
 
 # The whole test suite built with AddressSanitizer and UndefinedBehavior-
 # Sanitizer (clang if present, else gcc); any report aborts the test.
@@ -91,7 +91,8 @@ ASAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
               -fno-sanitize-recover=all
 asan:
 	$(MAKE) BUILD=build-asan CC=$(ASAN_CC) CFLAGS="$(ASAN_FLAGS)" \
-	        build-asan/fcsim build-asan/unit_tests build-asan/xmlcheck
+	        build-asan/fcsim build-asan/unit_tests build-asan/xmlcheck \
+	        build-asan/fuzz_replay
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	        sh tests/run.sh build-asan
@@ -114,3 +115,31 @@ bench:
 	        $(LDLIBS) -o build-bench/bench
 	build-bench/bench build-bench/fcsim $(REF_CYCLE) $(REF_VEHICLE) \
 	        $(BENCH_DIR) $(BENCH_ARGS)
+
+# ---- fuzzing (tests/fuzz/README.md) -----------------------------------
+# `make fuzz` builds the libFuzzer targets with clang (ASan + UBSan, in
+# build-fuzz/) and runs each for FUZZ_SECONDS; `make fuzz-replay` replays
+# the committed corpora and crashers under the sanitizers.
+# $(BUILD)/fuzz_replay is the same replay built with $(CC), no sanitizers.
+FUZZ_SECONDS ?= 60
+FUZZ_NAMES := $(shell sed -n 's/^FUZZ_TARGET(\(.*\))$$/\1/p' tests/fuzz/targets.def)
+FUZZ_OBJ := $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz_%.o) $(BUILD)/obj/fuzz_common.o \
+            $(BUILD)/obj/fuzz_ref.o $(BUILD)/obj/fuzz_replay.o
+.PHONY: fuzz fuzz-replay
+fuzz:
+	FUZZ_SECONDS=$(FUZZ_SECONDS) sh tests/fuzz/run.sh
+
+fuzz-replay:
+	sh tests/fuzz/run.sh replay
+
+$(BUILD)/obj/fuzz_replay.o: tests/fuzz/replay.c tests/fuzz/targets.def | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -Itests/fuzz -c $< -o $@
+
+$(BUILD)/obj/fuzz_%.o: tests/fuzz/fuzz_%.c $(HEADERS) $(wildcard tests/fuzz/*.h) | $(BUILD)/obj
+	@echo "  CC      $<"
+	@$(CC) $(ALL_CFLAGS) -Itests/fuzz -DLLVMFuzzerTestOneInput=fuzz_entry_$* -c $< -o $@
+
+$(BUILD)/fuzz_replay: $(FUZZ_OBJ) $(BUILD)/libfcsim.a
+	@echo "  LINK    $@"
+	@$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@

@@ -161,6 +161,14 @@ size_t num_fixed_printf(char *buf, double x, int decimals)
 {
     char tmp[NUM_FIXED_MAX + 400];
     int n, i, zero = 1;
+    if (!isfinite(x)) {
+        memcpy(buf, "nan", 3);
+        return 3;
+    }
+    if (decimals < 0)
+        decimals = 0;
+    if (decimals > 17)
+        decimals = 17;
     n = snprintf(tmp, sizeof tmp, "%.*f", decimals, x);
     if (n < 0)
         n = 0;
