@@ -40,17 +40,17 @@ static int check_values(const csvtab *t, fcsim_error *err)
         csvtab_range(t, 2, "mp1000_nm", -1e6, 1e6, "converter table", err) < 0)
         return -1;
     for (i = 0; i < t->rows; i++)
-        if (!(t->col[1][i] > 0))
+        if (!(t->col[1][i] >= 0.01))
             return err_set(err, FCSIM_EINPUT, t->path, t->line[i],
                            t->colpos[1][i],
-                           "torque_ratio must be positive (got %g)",
+                           "torque_ratio must be at least 0.01 (got %g)",
                            t->col[1][i]),
                    -1;
-    if (!(t->col[2][0] > 0))
+    if (!(t->col[2][0] >= 0.001))
         return err_set(err, FCSIM_EINPUT, t->path, t->line[0],
                        t->colpos[2][0],
-                       "mp1000_nm at stall must be positive (got %g): the "
-                       "converter must absorb torque at stall",
+                       "mp1000_nm at stall must be positive, at least 0.001 "
+                       "(got %g): the converter must absorb torque at stall",
                        t->col[2][0]),
                -1;
     return 0;

@@ -147,21 +147,35 @@ static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
     }
 }
 
-int csv_next(csv_reader *r, fcsim_error *err)
+int csv_next_line(csv_reader *r, const char **line, size_t *len,
+                  fcsim_error *err)
 {
     for (;;) {
-        const char *s;
-        size_t len, i = 0;
-        int got = lineio_next(&r->io, &s, &len, err);
+        size_t i = 0;
+        int got = lineio_next(&r->io, line, len, err);
         if (got <= 0)
             return got;
         r->line = r->io.lineno;
-        while (i < len && (is_blank(s[i])))
+        while (i < *len && is_blank((*line)[i]))
             i++;
-        if (i == len || s[i] == '#')
-            continue;
-        return split(r, s, len, err) < 0 ? -1 : 1;
+        if (i < *len && (*line)[i] != '#')
+            return 1;
     }
+}
+
+int csv_split(csv_reader *r, const char *line, size_t len, fcsim_error *err)
+{
+    return split(r, line, len, err);
+}
+
+int csv_next(csv_reader *r, fcsim_error *err)
+{
+    const char *s;
+    size_t len;
+    int got = csv_next_line(r, &s, &len, err);
+    if (got <= 0)
+        return got;
+    return split(r, s, len, err) < 0 ? -1 : 1;
 }
 
 int csv_map_header(const csv_reader *r, const char *const *names,

@@ -35,6 +35,13 @@ void csv_close(csv_reader *r);
 /* Next record: 1 (fields in r->field), 0 at end, -1 error (err filled). */
 int csv_next(csv_reader *r, fcsim_error *err);
 
+/* The two halves of csv_next: the next line that is not blank or a
+ * comment (1 and *line, r->line set; 0 at end; -1 error), and the split
+ * of such a line into r->field (0 or -1). */
+int csv_next_line(csv_reader *r, const char **line, size_t *len,
+                  fcsim_error *err);
+int csv_split(csv_reader *r, const char *line, size_t len, fcsim_error *err);
+
 /* Column mapping of a header record.
  * names[0..n): the columns a file may have; required[i] non-zero when
  * column i must be present.  Sets index[i] to the field index of column i

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "err.h"
+#include "num.h"
 #include "util.h"
 
 static const char *const cycle_cols[CC_N] = {
@@ -30,6 +31,15 @@ static fcsim_status read_header(cycle_reader *r, fcsim_error *err)
         return err->status;
     }
     r->width = r->csv.nfields;
+    {
+        size_t f;
+        int c;
+        for (f = 0; f < r->width; f++)
+            r->fieldcol[f] = -1;
+        for (c = 0; c < CC_N; c++)
+            if (r->col[c] >= 0)
+                r->fieldcol[r->col[c]] = (signed char)c;
+    }
     return FCSIM_OK;
 }
 
@@ -139,12 +149,97 @@ static int parse_grade(cycle_reader *r, cycle_row *row, fcsim_error *err)
     return 0;
 }
 
-int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
+static int is_blank(char c) { return c == ' ' || c == '\t'; }
+
+/* Scan one field of the fast path at *pp; 0 when the line needs the
+ * general path. */
+static int fast_field(const cycle_reader *r, int c, const char **pp,
+                      const char *end, double *v, char *gear)
+{
+    const char *p = *pp;
+    if (c == CC_GEAR) {
+        if (p < end && *p != ',' && !is_blank(*p)) {
+            char g = (char)(*p & ~0x20);
+            if (g != 'F' && g != 'R' && g != 'N')
+                return 0;
+            *gear = g;
+            p++;
+        }
+    } else if (c >= 0) {
+        if (!num_scan_fast(p, end, &v[c], &p))
+            return 0;
+    } else { /* a comment column */
+        const char *comma = memchr(p, ',', (size_t)(end - p));
+        p = comma ? comma : end;
+    }
+    (void)r;
+    *pp = p;
+    return 1;
+}
+
+/* The common row: no quotes, short plain numbers, every value valid.
+ * Reads it straight from the line into *row; 1, or 0 when the general
+ * path must parse the line (and report its errors). */
+static int fast_row(cycle_reader *r, const char *s, size_t len,
+                    cycle_row *row)
+{
+    const char *p = s, *end = s + len;
+    double v[CC_N];
+    char gear = 0;
+    long lift_col = 0;
+    size_t f;
+    if (memchr(s, '"', len))
+        return 0;
+    v[CC_GRADE] = v[CC_LIFT] = v[CC_STEER] = v[CC_HYD] = 0;
+    for (f = 0; f < r->width; f++) {
+        int c = r->fieldcol[f];
+        while (p < end && is_blank(*p))
+            p++;
+        if (c == CC_LIFT)
+            lift_col = (long)(p - s) + 1;
+        if (!fast_field(r, c, &p, end, v, &gear))
+            return 0;
+        while (p < end && is_blank(*p))
+            p++;
+        if (f + 1 < r->width) {
+            if (p >= end || *p != ',')
+                return 0;
+            p++;
+        } else if (p != end) {
+            return 0;
+        }
+    }
+    if (!(v[CC_TIME] >= -1e10 && v[CC_TIME] <= 1e10) ||
+        (r->have_prev && !(v[CC_TIME] - r->prev_t >= 0.999999e-6)) ||
+        !(v[CC_SPEED] >= 0 && v[CC_SPEED] <= 1000) ||
+        !(v[CC_GRADE] >= -100 && v[CC_GRADE] <= 100) ||
+        !(v[CC_HYD] >= 0 && v[CC_HYD] <= 1e5) ||
+        !(v[CC_LIFT] >= -10 && v[CC_LIFT] <= 10) ||
+        !(v[CC_STEER] >= 0 && v[CC_STEER] <= 1))
+        return 0;
+    if (v[CC_GRADE] != r->grade) {
+        double a = atan(v[CC_GRADE] / 100);
+        r->grade = v[CC_GRADE];
+        r->cos_a = cos(a);
+        r->sin_a = sin(a);
+    }
+    row->t = v[CC_TIME];
+    row->v = v[CC_SPEED] / 3.6;
+    row->cos_a = r->cos_a;
+    row->sin_a = r->sin_a;
+    row->lift = v[CC_LIFT];
+    row->steer = v[CC_STEER];
+    row->hyd_kw = r->col[CC_HYD] >= 0 ? v[CC_HYD] : NAN;
+    row->line = r->csv.line;
+    row->lift_col = (int)lift_col;
+    row->gear = gear;
+    return 1;
+}
+
+/* The general path over the current line's fields; 1 or -1. */
+static int slow_row(cycle_reader *r, cycle_row *row, fcsim_error *err)
 {
     double kmh;
-    int got = csv_next(&r->csv, err);
-    if (got <= 0)
-        return got;
     if (csv_check_width(&r->csv, r->width, err) < 0 ||
         parse_time(r, row, err) < 0)
         return -1;
@@ -172,6 +267,19 @@ int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
         ranged(r, CC_LIFT, -10, 10, " (m/s, + up)", &row->lift, err) < 0 ||
         ranged(r, CC_STEER, 0, 1, " (fraction of steer_kw)", &row->steer,
                err) < 0)
+        return -1;
+    return 1;
+}
+
+int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
+{
+    const char *s;
+    size_t len;
+    int got = csv_next_line(&r->csv, &s, &len, err);
+    if (got <= 0)
+        return got;
+    if (!fast_row(r, s, len, row) &&
+        (csv_split(&r->csv, s, len, err) < 0 || slow_row(r, row, err) < 0))
         return -1;
     r->have_prev = 1;
     r->prev_t = row->t;

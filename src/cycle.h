@@ -26,6 +26,7 @@ enum {
 typedef struct cycle_reader {
     csv_reader csv;
     int col[CC_N];  /* field index of each column, -1 = absent */
+    signed char fieldcol[FCSIM_MAX_FIELDS]; /* column of each field, -1 */
     size_t width;
     int have_prev;
     double prev_t;

@@ -86,6 +86,36 @@ static int scan_number(const char *s, size_t len, double *out)
     return 1;
 }
 
+int num_scan_fast(const char *s, const char *end, double *out,
+                  const char **stop)
+{
+    const char *p = s, *start;
+    unsigned long long m = 0;
+    size_t digits;
+    int neg = 0, exp10 = 0;
+    if (p < end && (*p == '+' || *p == '-'))
+        neg = *p++ == '-';
+    for (start = p; p < end && is_digit(*p); p++)
+        m = m * 10 + (unsigned)(*p - '0');
+    digits = (size_t)(p - start);
+    if (p < end && *p == '.') {
+        const char *f = ++p;
+        for (; p < end && is_digit(*p); p++)
+            m = m * 10 + (unsigned)(*p - '0');
+        digits += (size_t)(p - f);
+        exp10 = -(int)(p - f);
+    }
+    *stop = p;
+    /* exponents and long digit strings: the general path */
+    if (digits == 0 || digits > 19 || m > (1ULL << 53) || exp10 < -22 ||
+        (p < end && (*p == 'e' || *p == 'E')))
+        return 0;
+    *out = exp10 < 0 ? (double)m / pow10_exact[-exp10] : (double)m;
+    if (neg)
+        *out = -*out;
+    return 1;
+}
+
 num_result num_parse(const char *s, size_t len, double *out)
 {
     char tmp[NUM_TEXT_MAX + 1];

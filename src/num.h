@@ -3,6 +3,7 @@
 #define FCSIM_NUM_H
 
 #include <stddef.h>
+#include <string.h>
 
 typedef enum num_result {
     NUM_OK = 0,
@@ -15,6 +16,14 @@ typedef enum num_result {
  * optional '.', optional exponent; the whole text must be consumed and the
  * value finite.  Hex, "inf", "nan" and thousands separators are refused. */
 num_result num_parse(const char *s, size_t len, double *out);
+
+/* Parse the decimal number at s[0..) that ends before `end` or at the
+ * first character that cannot continue it; *stop is where it ended.
+ * Returns 1 with *out when it is a short decimal that the fast path reads
+ * exactly (the same double as num_parse), 0 otherwise (not a number, or
+ * one that needs num_parse's slow path). */
+int num_scan_fast(const char *s, const char *end, double *out,
+                  const char **stop);
 
 /* What to tell the user about a failed parse ("is not a number", ...). */
 const char *num_result_text(num_result r);
@@ -52,10 +61,9 @@ static inline size_t num_fixed_inline(char *buf, double x, int d)
         "50515253545556575859606162636465666768697071727374"
         "75767778798081828384858687888990919293949596979899";
     double a = x < 0 ? -x : x, scaled, frac;
-    unsigned long long r, ip, t;
+    unsigned long long r, ip;
     unsigned fp;
     size_t len;
-    char *p;
     int k, neg;
     if (d < 0 || d > 9 || !(a < 8e12 / p10d[d])) /* also catches NaN */
         return num_fixed_printf(buf, x, d);
@@ -68,39 +76,38 @@ static inline size_t num_fixed_inline(char *buf, double x, int d)
     neg = x < 0 && r > 0;
     ip = r / p10[d];
     fp = (unsigned)(r - ip * p10[d]);
-    for (len = 1, t = ip; t >= 10; t /= 10) /* digits of the integer part */
-        len++;
-    len += (size_t)neg + (d > 0 ? (size_t)d + 1 : 0);
-    p = buf + len; /* written backwards from the end */
-    for (k = d; k >= 2; k -= 2) {
-        unsigned q = fp % 100;
-        fp /= 100;
-        p -= 2;
-        p[0] = pairs[2 * q];
-        p[1] = pairs[2 * q + 1];
-    }
-    if (k == 1)
-        *--p = (char)('0' + fp);
-    if (d > 0)
-        *--p = '.';
-    while (ip >= 10) {
-        unsigned q = (unsigned)(ip % 100);
-        if (ip < 100) {
-            p -= 2;
-            p[0] = pairs[2 * q];
-            p[1] = pairs[2 * q + 1];
-            ip = 0;
-            break;
+    {   /* written backwards into a scratch buffer, then copied whole */
+        char tmp[32], *q = tmp + 32;
+        for (k = d; k >= 2; k -= 2) {
+            unsigned v = fp % 100;
+            fp /= 100;
+            q -= 2;
+            q[0] = pairs[2 * v];
+            q[1] = pairs[2 * v + 1];
         }
-        ip /= 100;
-        p -= 2;
-        p[0] = pairs[2 * q];
-        p[1] = pairs[2 * q + 1];
+        if (k == 1)
+            *--q = (char)('0' + fp);
+        if (d > 0)
+            *--q = '.';
+        while (ip >= 100) {
+            unsigned v = (unsigned)(ip % 100);
+            ip /= 100;
+            q -= 2;
+            q[0] = pairs[2 * v];
+            q[1] = pairs[2 * v + 1];
+        }
+        if (ip >= 10) {
+            q -= 2;
+            q[0] = pairs[2 * ip];
+            q[1] = pairs[2 * ip + 1];
+        } else {
+            *--q = (char)('0' + ip);
+        }
+        if (neg)
+            *--q = '-';
+        len = (size_t)(tmp + 32 - q);
+        memcpy(buf, q, len);
     }
-    if (p > buf + neg)
-        *--p = (char)('0' + ip);
-    if (neg)
-        *--p = '-';
     return len;
 }
 

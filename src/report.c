@@ -269,14 +269,6 @@ static const char *const mode_names[] = {"stop",  "stall", "drive",
                                          "creep", "brake", "neutral"};
 static const unsigned char mode_len[] = {4, 5, 5, 5, 5, 7};
 
-/* Append one fixed-decimal value and a comma. */
-static char *put_fixed(char *p, double x, int decimals)
-{
-    p += num_fixed_inline(p, x, decimals);
-    *p++ = ',';
-    return p;
-}
-
 static char *put_str(char *p, const char *s, size_t n)
 {
     memcpy(p, s, n);
@@ -302,31 +294,35 @@ static char *put_flags(char *p, unsigned flags)
 
 #define STEP_ROW_MAX (17 * (NUM_FIXED_MAX + 1) + 64)
 
+/* One value with constant decimals, then a comma (a macro, so that each
+ * call site gets the formatter specialised for its decimals). */
+#define PUT_FIXED(p, x, d) ((p) += num_fixed_inline((p), (x), (d)), *(p)++ = ',')
+
 /* One row into p (room for STEP_ROW_MAX bytes); the end. */
 static char *step_row(char *p, const fcsim_step *s)
 {
     unsigned mode = (unsigned)s->mode < 6 ? (unsigned)s->mode : 0;
-    p = put_fixed(p, s->time_s, 3);
-    p = put_fixed(p, s->speed_kmh, 4);
-    p = put_fixed(p, s->accel_mps2, 4);
-    p = put_fixed(p, s->distance_m, 3);
+    PUT_FIXED(p, s->time_s, 3);
+    PUT_FIXED(p, s->speed_kmh, 4);
+    PUT_FIXED(p, s->accel_mps2, 4);
+    PUT_FIXED(p, s->distance_m, 3);
     *p++ = s->gear;
     *p++ = ',';
     p = put_str(p, mode_names[mode], mode_len[mode]);
     *p++ = ',';
-    p = put_fixed(p, s->wheel_force_n, 2);
-    p = put_fixed(p, s->wheel_kw, 4);
-    p = put_fixed(p, s->turbine_rpm, 2);
-    p = put_fixed(p, s->turbine_torque_nm, 3);
-    p = put_fixed(p, s->speed_ratio, 5);
-    p = put_fixed(p, s->engine_rpm, 2);
-    p = put_fixed(p, s->pump_torque_nm, 3);
-    p = put_fixed(p, s->hydraulic_kw, 4);
-    p = put_fixed(p, s->aux_kw, 4);
-    p = put_fixed(p, s->engine_torque_nm, 3);
-    p = put_fixed(p, s->engine_kw, 4);
-    p = put_fixed(p, s->fuel_g_per_h, 3);
-    p = put_fixed(p, s->fuel_g, 5);
+    PUT_FIXED(p, s->wheel_force_n, 2);
+    PUT_FIXED(p, s->wheel_kw, 4);
+    PUT_FIXED(p, s->turbine_rpm, 2);
+    PUT_FIXED(p, s->turbine_torque_nm, 3);
+    PUT_FIXED(p, s->speed_ratio, 5);
+    PUT_FIXED(p, s->engine_rpm, 2);
+    PUT_FIXED(p, s->pump_torque_nm, 3);
+    PUT_FIXED(p, s->hydraulic_kw, 4);
+    PUT_FIXED(p, s->aux_kw, 4);
+    PUT_FIXED(p, s->engine_torque_nm, 3);
+    PUT_FIXED(p, s->engine_kw, 4);
+    PUT_FIXED(p, s->fuel_g_per_h, 3);
+    PUT_FIXED(p, s->fuel_g, 5);
     p = put_flags(p, s->flags);
     *p++ = '\n';
     return p;

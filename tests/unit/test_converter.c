@@ -146,5 +146,5 @@ TEST(converter_table_validation)
                         "between speed ratios 0.5 and 0.6");
     CHECK(!load("speed_ratio,torque_ratio,mp1000_nm\n0,0,40\n1,1,0\n", &tc,
                 &err));
-    CHECK_HAS(err.text, "tc.csv:2:3: torque_ratio must be positive");
+    CHECK_HAS(err.text, "tc.csv:2:3: torque_ratio must be at least 0.01");
 }
