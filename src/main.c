@@ -143,6 +143,20 @@ static int parse_expect(const char *s, double *x, double *pct)
     return *end == '\0' ? 0 : -1;
 }
 
+/* --format text|json|csv; 0, or -1 after a usage error (printed). */
+static int parse_format(const char *s, fcsim_format *f)
+{
+    if (strcmp(s, "text") == 0)
+        *f = FCSIM_FORMAT_TEXT;
+    else if (strcmp(s, "json") == 0)
+        *f = FCSIM_FORMAT_JSON;
+    else if (strcmp(s, "csv") == 0)
+        *f = FCSIM_FORMAT_CSV;
+    else
+        return usage_error("--format '%s': expected text, json or csv", s), -1;
+    return 0;
+}
+
 /* Non-zero when s looks like SECTION.KEY=VALUE. */
 static int is_assignment(const char *s)
 {
@@ -184,15 +198,8 @@ static int parse_options(int argc, char **argv, options *o, int *done)
             o->sets[o->nsets++] = optarg;
             break;
         case 'f':
-            if (strcmp(optarg, "text") == 0)
-                o->format = FCSIM_FORMAT_TEXT;
-            else if (strcmp(optarg, "json") == 0)
-                o->format = FCSIM_FORMAT_JSON;
-            else if (strcmp(optarg, "csv") == 0)
-                o->format = FCSIM_FORMAT_CSV;
-            else
-                return usage_error("--format '%s': expected text, json or csv",
-                                   optarg);
+            if (parse_format(optarg, &o->format) < 0)
+                return EXIT_USAGE;
             break;
         case 'H': o->header = 0; break;
         case 'E':
@@ -1309,10 +1316,8 @@ static int cmd_sensitivity(int argc, char **argv)
                                    optarg);
             break;
         case 'f':
-            if (!strcmp(optarg, "text")) fmt = FCSIM_FORMAT_TEXT;
-            else if (!strcmp(optarg, "csv")) fmt = FCSIM_FORMAT_CSV;
-            else if (!strcmp(optarg, "json")) fmt = FCSIM_FORMAT_JSON;
-            else code = usage_error("--format '%s': expected text, json or csv", optarg);
+            if (parse_format(optarg, &fmt) < 0)
+                code = EXIT_USAGE;
             break;
         case 'h': print_sensitivity_help(); goto end;
         case ':': code = usage_error("option '%s' needs a value", argv[optind - 1]); break;
