@@ -245,6 +245,24 @@ int main(int argc, char **argv)
     b = time_process(run_steps, 41, &rss_b);
     scaling(fcsim, vehicle, tmp, nsizes, sizes, scale_out, sizeof scale_out);
     row("reference run, summary only (process wall)", a, 1e3, "ms");
+    {   /* the floor: start-up, loading the truck, a 2-row cycle */
+        char tiny[1024];
+        char *av[] = {(char *)fcsim, tiny, (char *)vehicle, "--format", "csv",
+                      NULL};
+        FILE *f;
+        long r;
+        stat3 t;
+        snprintf(tiny, sizeof tiny, "%s/tiny.csv", tmp);
+        f = fopen(tiny, "w");
+        if (f) {
+            fputs("time_s,speed_kmh\n0,0\n1,0\n", f);
+            fclose(f);
+        }
+        t = time_process(av, 41, &r);
+        row("start-up floor: same truck, 2-row cycle (process wall)", t, 1e3,
+            "ms");
+        unlink(tiny);
+    }
     row("reference run with the per-step CSV (process wall)", b, 1e3, "ms");
     printf("| per-step CSV, extra (median difference) | %.3f | | | ms |\n",
            (b.med - a.med) * 1e3);
