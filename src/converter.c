@@ -193,7 +193,8 @@ void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
     if (j >= tc->nseg)
         j = tc->nseg - 1;
     w = quadratic_root(tc->c2[j] * s * s - t_t, tc->c1[j] * s, tc->c0[j],
-                       tc->nu[j] * inv_s, tc->nu_hi[j] * inv_s);
+                       tc->nu[j] > 0 ? tc->nu[j] * inv_s : 0, /* 0*inf */
+                       tc->nu_hi[j] * inv_s);
     if (!(w > 0)) /* a root at 0 is rounding: take the segment's end */
         w = tc->nu_hi[j] * inv_s;
     nu = w * s;

@@ -48,7 +48,7 @@ void csv_close(csv_reader *r)
     r->text = NULL;
 }
 
-static int is_blank(char c) { return c == ' ' || c == '\t'; }
+#define is_blank util_is_blank
 
 /* Fail with a located message; returns -1. */
 static int fail(const csv_reader *r, long col, const char *msg,

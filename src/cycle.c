@@ -11,6 +11,26 @@
 
 static const char *const cycle_cols[CC_N] = {
     "time_s", "speed_kmh", "grade_pct", "gear", "hyd_kw", "lift_mps", "steer"};
+
+/* The valid range of each numeric column (the gear's is unused), shared
+ * by the fast and the general row paths. */
+static const struct {
+    double lo, hi;
+    const char *hint;
+} limits[CC_N] = {{-1e10, 1e10, " s"},
+                  {0, 1000, "; speeds are magnitudes (use gear R for reverse)"},
+                  {-100, 100, " (percent, uphill positive)"},
+                  {0, 0, ""},
+                  {0, 1e5, " (kW at the pump outlet)"},
+                  {-10, 10, " (m/s, + up)"},
+                  {0, 1, " (fraction of steer_kw)"}};
+
+#define MIN_STEP_S 0.999999e-6 /* 1 us, less a margin for decimal times */
+
+static int in_range(int c, double x)
+{
+    return x >= limits[c].lo && x <= limits[c].hi;
+}
 static const int cycle_required[CC_N] = {1, 1, 0, 0, 0, 0, 0};
 
 /* Read the header record; FCSIM_OK or an error status. */
@@ -63,21 +83,20 @@ void cycle_reader_close(cycle_reader *r)
     csv_close(&r->csv);
 }
 
-/* Parse optional column c into *out with range [lo, hi]; 0 or -1. */
-static int ranged(cycle_reader *r, int c, double lo, double hi,
-                  const char *hint, double *out, fcsim_error *err)
+/* Parse column c (if present) into *out within its limits; 0 or -1. */
+static int ranged(cycle_reader *r, int c, double *out, fcsim_error *err)
 {
     const csv_field *f;
     if (r->col[c] < 0)
         return 0;
     if (csv_number(&r->csv, (size_t)r->col[c], cycle_cols[c], out, err) < 0)
         return -1;
-    if (*out >= lo && *out <= hi)
+    if (in_range(c, *out))
         return 0;
     f = &r->csv.field[r->col[c]];
     err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
-            "%s = %g is out of range [%g, %g]%s", cycle_cols[c], *out, lo, hi,
-            hint);
+            "%s = %g is out of range [%g, %g]%s", cycle_cols[c], *out,
+            limits[c].lo, limits[c].hi, limits[c].hint);
     return -1;
 }
 
@@ -106,14 +125,8 @@ static int parse_gear(cycle_reader *r, cycle_row *row, fcsim_error *err)
 static int parse_time(cycle_reader *r, cycle_row *row, fcsim_error *err)
 {
     const csv_field *f = &r->csv.field[r->col[CC_TIME]];
-    if (csv_number(&r->csv, (size_t)r->col[CC_TIME], "time_s", &row->t, err) <
-        0)
+    if (ranged(r, CC_TIME, &row->t, err) < 0)
         return -1;
-    if (!(row->t >= -1e10 && row->t <= 1e10)) {
-        err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
-                "time_s %g is out of range [-1e10, 1e10] s", row->t);
-        return -1;
-    }
     if (r->have_prev && !(row->t > r->prev_t)) {
         err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
                 "time_s %g does not increase (line %ld has %g); times must "
@@ -121,8 +134,7 @@ static int parse_time(cycle_reader *r, cycle_row *row, fcsim_error *err)
                 row->t, r->prev_line, r->prev_t);
         return -1;
     }
-    /* 1 us, less a margin for the rounding of decimal times */
-    if (r->have_prev && !(row->t - r->prev_t >= 0.999999e-6)) {
+    if (r->have_prev && !(row->t - r->prev_t >= MIN_STEP_S)) {
         err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line, f->col,
                 "time_s %g is less than 1 microsecond after line %ld; the "
                 "shortest time step is 1e-6 s",
@@ -132,12 +144,9 @@ static int parse_time(cycle_reader *r, cycle_row *row, fcsim_error *err)
     return 0;
 }
 
-static int parse_grade(cycle_reader *r, cycle_row *row, fcsim_error *err)
+/* The row's grade angle, from the cache when the grade repeats. */
+static void set_grade(cycle_reader *r, double grade, cycle_row *row)
 {
-    double grade = 0;
-    if (ranged(r, CC_GRADE, -100, 100, " (percent, uphill positive)", &grade,
-               err) < 0)
-        return -1;
     if (grade != r->grade) {
         double a = atan(grade / 100);
         r->grade = grade;
@@ -146,10 +155,18 @@ static int parse_grade(cycle_reader *r, cycle_row *row, fcsim_error *err)
     }
     row->cos_a = r->cos_a;
     row->sin_a = r->sin_a;
+}
+
+static int parse_grade(cycle_reader *r, cycle_row *row, fcsim_error *err)
+{
+    double grade = 0;
+    if (ranged(r, CC_GRADE, &grade, err) < 0)
+        return -1;
+    set_grade(r, grade, row);
     return 0;
 }
 
-static int is_blank(char c) { return c == ' ' || c == '\t'; }
+#define is_blank util_is_blank
 
 /* Scan one field of the fast path at *pp; 0 when the line needs the
  * general path. */
@@ -209,24 +226,14 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
             return 0;
         }
     }
-    if (!(v[CC_TIME] >= -1e10 && v[CC_TIME] <= 1e10) ||
-        (r->have_prev && !(v[CC_TIME] - r->prev_t >= 0.999999e-6)) ||
-        !(v[CC_SPEED] >= 0 && v[CC_SPEED] <= 1000) ||
-        !(v[CC_GRADE] >= -100 && v[CC_GRADE] <= 100) ||
-        !(v[CC_HYD] >= 0 && v[CC_HYD] <= 1e5) ||
-        !(v[CC_LIFT] >= -10 && v[CC_LIFT] <= 10) ||
-        !(v[CC_STEER] >= 0 && v[CC_STEER] <= 1))
+    if ((r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)) ||
+        !in_range(CC_TIME, v[CC_TIME]) || !in_range(CC_SPEED, v[CC_SPEED]) ||
+        !in_range(CC_GRADE, v[CC_GRADE]) || !in_range(CC_HYD, v[CC_HYD]) ||
+        !in_range(CC_LIFT, v[CC_LIFT]) || !in_range(CC_STEER, v[CC_STEER]))
         return 0;
-    if (v[CC_GRADE] != r->grade) {
-        double a = atan(v[CC_GRADE] / 100);
-        r->grade = v[CC_GRADE];
-        r->cos_a = cos(a);
-        r->sin_a = sin(a);
-    }
+    set_grade(r, v[CC_GRADE], row);
     row->t = v[CC_TIME];
     row->v = v[CC_SPEED] / 3.6;
-    row->cos_a = r->cos_a;
-    row->sin_a = r->sin_a;
     row->lift = v[CC_LIFT];
     row->steer = v[CC_STEER];
     row->hyd_kw = r->col[CC_HYD] >= 0 ? v[CC_HYD] : NAN;
@@ -243,17 +250,8 @@ static int slow_row(cycle_reader *r, cycle_row *row, fcsim_error *err)
     if (csv_check_width(&r->csv, r->width, err) < 0 ||
         parse_time(r, row, err) < 0)
         return -1;
-    if (csv_number(&r->csv, (size_t)r->col[CC_SPEED], "speed_kmh", &kmh,
-                   err) < 0)
+    if (ranged(r, CC_SPEED, &kmh, err) < 0)
         return -1;
-    if (!(kmh >= 0 && kmh <= 1000)) {
-        err_set(err, FCSIM_EINPUT, r->csv.io.name, r->csv.line,
-                r->csv.field[r->col[CC_SPEED]].col,
-                "speed_kmh = %g is out of range [0, 1000]; speeds are "
-                "magnitudes (use gear R for reverse)",
-                kmh);
-        return -1;
-    }
     row->v = kmh / 3.6;
     row->lift = 0;
     row->steer = 0;
@@ -262,11 +260,9 @@ static int slow_row(cycle_reader *r, cycle_row *row, fcsim_error *err)
     row->lift_col =
         r->col[CC_LIFT] >= 0 ? (int)r->csv.field[r->col[CC_LIFT]].col : 0;
     if (parse_grade(r, row, err) < 0 || parse_gear(r, row, err) < 0 ||
-        ranged(r, CC_HYD, 0, 1e5, " (kW at the pump outlet)", &row->hyd_kw,
-               err) < 0 ||
-        ranged(r, CC_LIFT, -10, 10, " (m/s, + up)", &row->lift, err) < 0 ||
-        ranged(r, CC_STEER, 0, 1, " (fraction of steer_kw)", &row->steer,
-               err) < 0)
+        ranged(r, CC_HYD, &row->hyd_kw, err) < 0 ||
+        ranged(r, CC_LIFT, &row->lift, err) < 0 ||
+        ranged(r, CC_STEER, &row->steer, err) < 0)
         return -1;
     return 1;
 }

@@ -1,9 +1,6 @@
 /* driveline.c -- ratios and losses from the turbine to the wheels. */
 #include "driveline.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "util.h"
 
 double driveline_ratio(const driveline_params *p, char gear)
 {
@@ -12,7 +9,7 @@ double driveline_ratio(const driveline_params *p, char gear)
 
 double driveline_turbine_rpm(const driveline_params *p, double i, double v)
 {
-    return v / p->radius * (60 / (2 * M_PI)) * i;
+    return v / p->radius / UTIL_RPM_TO_RAD * i;
 }
 
 double driveline_turbine_torque(const driveline_params *p, double i,

@@ -7,10 +7,7 @@
 
 #include "csvtab.h"
 #include "err.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "util.h"
 
 void curve_free(curve *c)
 {
@@ -285,7 +282,7 @@ int fuelmap_rate_grid(const fuelmap *m, double idle_rpm,
     out->y[0] = 0;
     memcpy(out->y + 1, m->g.y, m->g.ny * sizeof *out->y);
     for (i = 0; i < out->nx; i++) {
-        double w = out->x[i] * (2 * M_PI / 60);
+        double w = out->x[i] * UTIL_RPM_TO_RAD;
         out->z[i * ny] = idle_fuel_g_per_h * out->x[i] / idle_rpm;
         for (j = 0; j < m->g.ny; j++)
             out->z[i * ny + j + 1] =

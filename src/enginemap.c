@@ -9,10 +9,7 @@
 #include "fcsim.h"
 #include "table.h"
 #include "vehicle.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "util.h"
 
 struct fcsim_engine_map {
     curve full_load; /* copies: the map outlives its vehicle */
@@ -51,13 +48,18 @@ static int copy_fuel_grid(const params *p, grid *out)
 fcsim_status fcsim_engine_map_new(const fcsim_vehicle *v,
                                   fcsim_engine_map **out, fcsim_error *err)
 {
+    fcsim_error local;
     fcsim_engine_map *m;
     const curve *fl;
+    if (!err)
+        err = &local;
     if (out)
         *out = NULL;
     if (!v || !out)
         return err_set(err, FCSIM_EARG, NULL, 0, 0,
                        "fcsim_engine_map_new: NULL argument");
+    if (fcsim_vehicle_check(v, err) != FCSIM_OK) /* tables and relations */
+        return err->status;
     m = calloc(1, sizeof *m);
     if (!m)
         return err_nomem(err, NULL);
@@ -154,7 +156,7 @@ double fcsim_engine_map_fuel(const fcsim_engine_map *m, double rpm,
 double fcsim_engine_map_bsfc(const fcsim_engine_map *m, double rpm,
                              double nm)
 {
-    double kw = nm * rpm * (2 * M_PI / 60) / 1000;
+    double kw = nm * rpm * UTIL_RPM_TO_RAD / 1000;
     if (!(kw > 0))
         return NAN;
     return fcsim_engine_map_fuel(m, rpm, nm) / kw;

@@ -5,10 +5,11 @@
 #include <string.h>
 
 #include "err.h"
+#include "util.h"
 
 #define INI_NAME_MAX 128
 
-static int is_blank(char c) { return c == ' ' || c == '\t'; }
+#define is_blank util_is_blank
 
 /* Trim blanks from both ends of s[*b..*e). */
 static void trim(const char *s, size_t *b, size_t *e)

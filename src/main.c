@@ -377,9 +377,19 @@ static int copy_to_stdout(FILE *f)
 }
 
 /* Finish the output: flush, close, rename; 0 or -1 (message printed). */
-static int out_commit(outfile *o)
+static int out_fail(outfile *o)
 {
-    const char *name = o->target ? o->target : "stdout";
+    fprintf(stderr, "%s: cannot write %s: %s\n",
+            o->target ? o->target : "stdout", o->what,
+            strerror(o->saved_errno));
+    out_discard(o);
+    return -1;
+}
+
+/* First half of committing: flush and close (a '-' target is copied to
+ * stdout now); the temporary file stays.  0, or -1 (reported, discarded). */
+static int out_finish(outfile *o)
+{
     if (!o->failed && fflush(o->f) != 0) {
         o->failed = 1;
         o->saved_errno = errno;
@@ -393,19 +403,26 @@ static int out_commit(outfile *o)
         o->saved_errno = errno;
     }
     o->f = NULL;
-    if (!o->failed && o->tmp && rename(o->tmp, o->target) != 0) {
+    return o->failed ? out_fail(o) : 0;
+}
+
+/* Second half: give the finished file its name.  0, or -1 (reported). */
+static int out_publish(outfile *o)
+{
+    if (o->tmp && rename(o->tmp, o->target) != 0) {
         o->failed = 1;
         o->saved_errno = errno;
-    }
-    if (o->failed) {
-        fprintf(stderr, "%s: cannot write %s: %s\n", name, o->what,
-                strerror(o->saved_errno));
-        out_discard(o);
-        return -1;
+        return out_fail(o);
     }
     free(o->tmp);
     o->tmp = NULL;
     return 0;
+}
+
+/* Finish the output: flush, close, rename; 0 or -1 (message printed). */
+static int out_commit(outfile *o)
+{
+    return out_finish(o) < 0 ? -1 : out_publish(o);
 }
 
 static int on_step(void *user, const fcsim_step *s)
@@ -568,20 +585,30 @@ static int simulate(const options *o)
             goto done;
         }
     }
-    if (have_out) {
+    /* every output complete before any file gets its name: a failure
+     * anywhere leaves none of them */
+    if (have_out && out_finish(&out) < 0) {
         have_out = 0;
-        if (out_commit(&out) < 0)
-            goto done;
+        goto done;
     }
-    if (have_plot) {
+    if (have_plot && out_finish(&pout) < 0) {
         have_plot = 0;
-        if (out_commit(&pout) < 0)
-            goto done;
+        goto done;
     }
     if (print_summary(o, &s) < 0) {
         fprintf(stderr, "%s: cannot write the summary to stdout: %s\n", prog,
                 strerror(errno));
         goto done;
+    }
+    if (have_out) {
+        have_out = 0;
+        if (out_publish(&out) < 0)
+            goto done;
+    }
+    if (have_plot) {
+        have_plot = 0;
+        if (out_publish(&pout) < 0)
+            goto done;
     }
     code = verdict(o, &s);
 done:
@@ -684,7 +711,7 @@ static int cmd_cycle(int argc, char **argv)
         code = usage_error("unexpected argument '%s'", argv[optind]);
         goto done;
     }
-    if (out_open(&out, output) < 0)
+    if (out_open_as(&out, output, "the cycle", "-o") < 0)
         goto done;
     if (fcsim_vdi2198_write(gen, emit_out, &out, &err) != FCSIM_OK) {
         if (err.status == FCSIM_ESTOPPED)
@@ -830,6 +857,9 @@ typedef struct sweep_opts {
 static int parse_shard(const char *s, unsigned long *k, unsigned long *n)
 {
     char *end, *end2;
+    if (!(s[0] >= '0' && s[0] <= '9') || !strchr(s, '/') ||
+        !(strchr(s, '/')[1] >= '0' && strchr(s, '/')[1] <= '9'))
+        return -1; /* no signs: strtoul would wrap them */
     *k = strtoul(s, &end, 10);
     if (end == s || *end != '/')
         return -1;
@@ -883,6 +913,41 @@ static int parse_sweep(int argc, char **argv, sweep_opts *o, int *done)
     if (o->nvaries == 0)
         return usage_error("%s", "fcsim sweep needs at least one --vary");
     return EXIT_OK;
+}
+
+/* Refuse a target that is one of the --vary table files; 0 or -1. */
+static int check_not_varied(const char *target, const sweep_opts *o)
+{
+    struct stat st;
+    size_t i;
+    if (stat(target, &st) != 0)
+        return 0;
+    for (i = 0; i < o->nvaries; i++) {
+        const char *eq = strchr(o->varies[i], '='), *p;
+        char name[128] = "", path[FCSIM_PATH_MAX];
+        const fcsim_param_info *info;
+        if (!eq || (size_t)(eq - o->varies[i]) >= sizeof name)
+            continue;
+        memcpy(name, o->varies[i], (size_t)(eq - o->varies[i]));
+        info = fcsim_param_find(name);
+        if (!info || info->kind != FCSIM_PARAM_TABLE)
+            continue;
+        for (p = eq + 1; *p;) {
+            size_t n = strcspn(p, ",");
+            if (n < sizeof path) {
+                memcpy(path, p, n);
+                path[n] = '\0';
+                if (same_file(&st, path)) {
+                    fprintf(stderr, "%s: refusing to write the sweep table "
+                                    "over the varied file %s; choose another "
+                                    "-o path\n", target, path);
+                    return -1;
+                }
+            }
+            p += n + (p[n] == ',');
+        }
+    }
+    return 0;
 }
 
 /* Build the sweep; an exit code. */
@@ -1045,7 +1110,11 @@ static int cmd_sweep(int argc, char **argv)
     if (strcmp(o.output, "-") == 0) {
         memset(&out, 0, sizeof out); /* stream rows to stdout */
         out.f = stdout;
-    } else if (out_open(&out, o.output) < 0) {
+        out.what = "the sweep table";
+    } else if (check_not_input_as(o.output, o.b.cycle, "cycle file", v,
+                                  "the sweep table", "-o") < 0 ||
+               check_not_varied(o.output, &o) < 0 ||
+               out_open_as(&out, o.output, "the sweep table", "-o") < 0) {
         code = EXIT_INPUT;
         goto end;
     }
@@ -1094,6 +1163,7 @@ typedef struct lever {
     double l_lo, l_hi;      /* L/h there */
     double elasticity;
     const char *scheme;     /* central, forward, backward */
+    unsigned long bad;      /* infeasible intervals of the perturbed runs */
 } lever;
 
 static void print_sensitivity_help(void)
@@ -1137,12 +1207,12 @@ static int plan_lever(const fcsim_vehicle *v, lever *l, double h)
     }
     l->lo = dn;
     l->hi = up;
-    return 0;
+    return dn == up ? -1 : 0; /* a step too small to change the value */
 }
 
 /* A clone of v with key=value (shortest exact text); NULL on error. */
 static fcsim_vehicle *with_value(const fcsim_vehicle *v, const char *key,
-                                 double x)
+                                 double x, const char *who)
 {
     fcsim_vehicle *c = fcsim_vehicle_clone(v);
     char a[256], num[40];
@@ -1151,7 +1221,7 @@ static fcsim_vehicle *with_value(const fcsim_vehicle *v, const char *key,
         return NULL;
     fcsim_format_double(num, sizeof num, x);
     snprintf(a, sizeof a, "%s=%s", key, num);
-    if (fcsim_vehicle_set(c, a, "sensitivity", &err) != FCSIM_OK) {
+    if (fcsim_vehicle_set(c, a, who, &err) != FCSIM_OK) {
         fprintf(stderr, "%s\n", err.text);
         fcsim_vehicle_free(c);
         return NULL;
@@ -1181,8 +1251,9 @@ static int run_levers(const batch_opts *b, const fcsim_vehicle *v,
     if (!vs || !sum || !st || !errs)
         code = EXIT_INPUT;
     for (i = 0; code == EXIT_OK && i < n; i++)
-        if (!(vs[2 * i] = with_value(v, lv[i].name, lv[i].lo)) ||
-            !(vs[2 * i + 1] = with_value(v, lv[i].name, lv[i].hi)))
+        if (!(vs[2 * i] = with_value(v, lv[i].name, lv[i].lo, "sensitivity")) ||
+            !(vs[2 * i + 1] =
+                  with_value(v, lv[i].name, lv[i].hi, "sensitivity")))
             code = EXIT_INPUT;
     if (code == EXIT_OK && !(vs[2 * n] = fcsim_vehicle_clone(v)))
         code = EXIT_INPUT;
@@ -1198,6 +1269,13 @@ static int run_levers(const batch_opts *b, const fcsim_vehicle *v,
             lv[i].l_hi = sum[2 * i + 1].fuel_l_per_h;
             lv[i].elasticity = ((lv[i].l_hi - lv[i].l_lo) / *base) /
                                ((lv[i].hi - lv[i].lo) / lv[i].x0);
+            lv[i].bad = sum[2 * i].infeasible_steps +
+                        sum[2 * i + 1].infeasible_steps;
+            if (!isfinite(lv[i].elasticity)) {
+                fprintf(stderr, "%s: the elasticity of %s is not finite; "
+                                "use a larger --step\n", prog, lv[i].name);
+                code = EXIT_INPUT;
+            }
         }
     }
     for (i = 0; i < m; i++)
@@ -1224,30 +1302,41 @@ static void print_levers(const lever *lv, size_t n, double base, double h,
             fcsim_format_double(c, sizeof c, lv[i].l_hi);
             fcsim_format_double(d, sizeof d, lv[i].elasticity);
             printf("%s\n    {\"parameter\": \"%s\", \"value\": %s, \"lph_minus\": %s, "
-                   "\"lph_plus\": %s, \"elasticity\": %s, \"difference\": \"%s\"}",
-                   i ? "," : "", lv[i].name, a, b, c, d, lv[i].scheme);
+                   "\"lph_plus\": %s, \"elasticity\": %s, \"difference\": \"%s\", "
+                   "\"infeasible_steps\": %lu}",
+                   i ? "," : "", lv[i].name, a, b, c, d, lv[i].scheme,
+                   lv[i].bad);
         }
         printf("\n  ]\n}\n");
     } else if (f == FCSIM_FORMAT_CSV) {
-        printf("parameter,value,lph_minus,lph_plus,elasticity,difference\n");
+        printf("parameter,value,lph_minus,lph_plus,elasticity,difference,"
+               "infeasible_steps\n");
         for (i = 0; i < n; i++) {
             fcsim_format_double(a, sizeof a, lv[i].x0);
             fcsim_format_double(b, sizeof b, lv[i].l_lo);
             fcsim_format_double(c, sizeof c, lv[i].l_hi);
             fcsim_format_double(d, sizeof d, lv[i].elasticity);
-            printf("%s,%s,%s,%s,%s,%s\n", lv[i].name, a, b, c, d, lv[i].scheme);
+            printf("%s,%s,%s,%s,%s,%s,%lu\n", lv[i].name, a, b, c, d,
+                   lv[i].scheme, lv[i].bad);
         }
     } else {
         printf("Fuel %.4f L/h; elasticity (dL/L)/(dx/x), step %g %%:\n\n", base,
                100 * h);
         printf("%-42s %12s %10s %10s %11s\n", "parameter", "value", "L/h -",
                "L/h +", "elasticity");
-        for (i = 0; i < n; i++)
-            printf("%-42s %12.6g %10.4f %10.4f %+11.4f%s\n", lv[i].name,
+        int any = 0;
+        for (i = 0; i < n; i++) {
+            printf("%-42s %12.6g %10.4f %10.4f %+11.4f%s%s\n", lv[i].name,
                    lv[i].x0, lv[i].l_lo, lv[i].l_hi, lv[i].elasticity,
                    lv[i].scheme[0] == 'c' ? "" : lv[i].scheme[0] == 'f'
                                                      ? " (forward)"
-                                                     : " (backward)");
+                                                     : " (backward)",
+                   lv[i].bad ? " !" : "");
+            any |= lv[i].bad != 0;
+        }
+        if (any)
+            printf("\n! a perturbed run had infeasible intervals (fuel capped "
+                   "at full load there): read that elasticity with care\n");
     }
 }
 
@@ -1311,8 +1400,9 @@ static int cmd_sensitivity(int argc, char **argv)
             break;
         case 't':
             h = strtod(optarg, &end) / 100;
-            if (end == optarg || *end || !(h > 0 && h < 0.5))
-                code = usage_error("--step '%s': expected a percentage in (0, 50)",
+            if (end == optarg || *end || !(h >= 1e-5 && h < 0.5))
+                code = usage_error("--step '%s': expected a percentage in "
+                                   "[0.001, 50)",
                                    optarg);
             break;
         case 'f':
@@ -1374,7 +1464,7 @@ static void print_calibrate_help(void)
 static double lph_at(const fcsim_vehicle *v, const fcsim_cycle *c,
                      const char *key, double x)
 {
-    fcsim_vehicle *w = with_value(v, key, x);
+    fcsim_vehicle *w = with_value(v, key, x, "calibrate");
     fcsim_summary s;
     fcsim_error err;
     double r = NAN;
@@ -1386,6 +1476,20 @@ static double lph_at(const fcsim_vehicle *v, const fcsim_cycle *c,
         fprintf(stderr, "%s\n", err.text);
     fcsim_vehicle_free(w);
     return r;
+}
+
+/* Warn when the calibrated vehicle has infeasible intervals. */
+static void warn_infeasible(const fcsim_vehicle *v, const fcsim_cycle *c,
+                            const char *key, double x)
+{
+    fcsim_vehicle *w = with_value(v, key, x, "calibrate");
+    fcsim_summary s;
+    if (w && fcsim_run(w, c, NULL, NULL, &s, NULL) == FCSIM_OK &&
+        s.infeasible_steps > 0)
+        fprintf(stderr, "%s: warning: at this value %lu intervals are "
+                        "infeasible (fuel capped at full load there)\n",
+                prog, s.infeasible_steps);
+    fcsim_vehicle_free(w);
 }
 
 /* Illinois regula falsi on f(x) = lph(x) - target over a bracket. */
@@ -1493,6 +1597,10 @@ static int cmd_calibrate(int argc, char **argv)
         code = code != EXIT_OK ? code : EXIT_USAGE;
         goto end;
     }
+    if (!isnan(lo) && (lo < p->lo || hi > p->hi)) {
+        code = usage_error("--range: %s must stay within its valid range", key);
+        goto end;
+    }
     code = load_batch_inputs(&b, &v, &c);
     if (code != EXIT_OK)
         goto end;
@@ -1514,6 +1622,7 @@ static int cmd_calibrate(int argc, char **argv)
         fcsim_format_double(rb, sizeof rb, res);
         printf("fuel %.6f L/h, target %g L/h, residual %s L/h, %d iterations "
                "in [%g, %g]\n", res + target, target, rb, iters, lo, hi);
+        warn_infeasible(v, c, key, x);
     }
 end:
     fcsim_cycle_free(c);

@@ -36,56 +36,36 @@ static int spelled_nonfinite(const char *s, size_t len)
 }
 
 
-/* Scan s[0..len) as a decimal number in one pass: 1 and *out when the
- * text is a decimal and the fast path applies (digits below 2^53 and a
- * decimal exponent in [-22, 22]: m * 10^e, or m / 10^-e, is then one
- * correctly rounded operation on exact operands -- the same double as
- * strtod); 0 when it is a decimal that needs strtod; -1 when it is not a
- * decimal number at all. */
-static int scan_number(const char *s, size_t len, double *out)
+/* Non-zero when s[0..len) is a decimal number: optional sign, digits with
+ * an optional point, at least one digit, an optional exponent. */
+static int is_decimal(const char *s, size_t len)
 {
-    size_t i = 0, start, digits;
-    unsigned long long m = 0;
-    int neg = 0, exp10 = 0;
+    size_t i = 0, digits = 0;
     if (s[0] == '+' || s[0] == '-')
-        neg = s[i++] == '-';
-    start = i;
-    for (; i < len && is_digit(s[i]); i++) /* may wrap past 19 digits: */
-        m = m * 10 + (unsigned)(s[i] - '0'); /* then strtod decides */
-    digits = i - start;
-    if (i < len && s[i] == '.') {
-        size_t f = ++i;
-        for (; i < len && is_digit(s[i]); i++)
-            m = m * 10 + (unsigned)(s[i] - '0');
-        digits += i - f;
-        exp10 = -(int)(i - f);
-    }
+        i++;
+    for (; i < len && is_digit(s[i]); i++)
+        digits++;
+    if (i < len && s[i] == '.')
+        for (i++; i < len && is_digit(s[i]); i++)
+            digits++;
     if (digits == 0)
-        return -1;
+        return 0;
     if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-        int e = 0, eneg = 0;
         size_t f;
         i++;
         if (i < len && (s[i] == '+' || s[i] == '-'))
-            eneg = s[i++] == '-';
+            i++;
         for (f = i; i < len && is_digit(s[i]); i++)
-            if (e < 10000)
-                e = e * 10 + (s[i] - '0');
+            ;
         if (i == f)
-            return -1;
-        exp10 += eneg ? -e : e;
+            return 0;
     }
-    if (i != len)
-        return -1;
-    if (digits > 19 || m > (1ULL << 53) || exp10 < -22 || exp10 > 22)
-        return 0;
-    *out = exp10 < 0 ? (double)m / pow10_exact[-exp10]
-                     : (double)m * pow10_exact[exp10];
-    if (neg)
-        *out = -*out;
-    return 1;
+    return i == len;
 }
 
+/* Clinger's fast path: when the digits fit in 2^53 and the decimal
+ * exponent in [-22, 0], m / 10^e is one correctly rounded operation on
+ * exact operands -- the same double as strtod. */
 int num_scan_fast(const char *s, const char *end, double *out,
                   const char **stop)
 {
@@ -119,8 +99,8 @@ int num_scan_fast(const char *s, const char *end, double *out,
 num_result num_parse(const char *s, size_t len, double *out)
 {
     char tmp[NUM_TEXT_MAX + 1];
+    const char *stop;
     double v;
-    int r;
     if (len > 0 && (s[0] == ' ' || s[0] == '\t' || s[len - 1] == ' ' ||
                     s[len - 1] == '\t')) {
         while (len > 0 && (s[0] == ' ' || s[0] == '\t')) {
@@ -132,16 +112,17 @@ num_result num_parse(const char *s, size_t len, double *out)
     }
     if (len == 0)
         return NUM_EMPTY;
-    r = scan_number(s, len, &v);
-    if (r < 0 || len > NUM_TEXT_MAX)
-        return spelled_nonfinite(s, len) ? NUM_NONFINITE : NUM_SYNTAX;
-    if (r == 0) {
-        memcpy(tmp, s, len);
-        tmp[len] = '\0';
-        v = strtod(tmp, NULL);
-        if (!isfinite(v))
-            return NUM_NONFINITE;
+    if (num_scan_fast(s, s + len, &v, &stop) && stop == s + len) {
+        *out = v; /* the common short decimal */
+        return NUM_OK;
     }
+    if (!is_decimal(s, len) || len > NUM_TEXT_MAX)
+        return spelled_nonfinite(s, len) ? NUM_NONFINITE : NUM_SYNTAX;
+    memcpy(tmp, s, len);
+    tmp[len] = '\0';
+    v = strtod(tmp, NULL);
+    if (!isfinite(v))
+        return NUM_NONFINITE;
     *out = v;
     return NUM_OK;
 }

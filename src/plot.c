@@ -8,12 +8,9 @@
 
 #include "err.h"
 #include "vehicle.h"
+#include "util.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define NM_RPM_TO_KW (2 * M_PI / 60 / 1000)
+#define NM_RPM_TO_KW (UTIL_RPM_TO_RAD / 1000)
 
 /* ------------------------------------------------------------------ */
 /* Collecting steps                                                     */
@@ -519,7 +516,8 @@ static void title_draw(svg *s, const fcsim_plot *p, const char *title,
             TS_LEFT, l->x.d0, l->x.d1, km, litres, litres / (t / 3600));
     if (km > 0)
         svg_put(s, ", %2 L/100 km", litres / km * 100);
-    svg_put(s, " (%d steps%s)</text>\n", (int)p->steps,
+    svg_put(s, " (%d steps%s)</text>\n",
+            p->steps > 2147483647UL ? 2147483647 : (int)p->steps,
             sum ? "; totals from the run's summary" : "");
 }
 

@@ -6,6 +6,7 @@
 
 #include "fcsim.h"
 #include "num.h"
+#include "stepnames.h"
 
 /* Output buffer with snprintf semantics: len counts what was needed. */
 typedef struct sbuf {
@@ -265,9 +266,12 @@ size_t fcsim_format_step_header(char *buf, size_t size)
     return sb_end(&b);
 }
 
-static const char *const mode_names[] = {"stop",  "stall", "drive",
-                                         "creep", "brake", "neutral"};
-static const unsigned char mode_len[] = {4, 5, 5, 5, 5, 7};
+const char *const step_mode_names[STEP_N_MODES] = {
+    "stop", "stall", "drive", "creep", "brake", "neutral"};
+const unsigned char step_mode_len[STEP_N_MODES] = {4, 5, 5, 5, 5, 7};
+const char *const step_flag_names[STEP_N_FLAGS] = {"overload", "overspeed",
+                                                   "neutral", "lift"};
+const unsigned char step_flag_len[STEP_N_FLAGS] = {8, 9, 7, 4};
 
 static char *put_str(char *p, const char *s, size_t n)
 {
@@ -277,16 +281,13 @@ static char *put_str(char *p, const char *s, size_t n)
 
 static char *put_flags(char *p, unsigned flags)
 {
-    static const char *const names[] = {"overload", "overspeed", "neutral",
-                                        "lift"};
-    static const unsigned char len[] = {8, 9, 7, 4};
     unsigned k;
     int first = 1;
-    for (k = 0; flags && k < 4; k++)
+    for (k = 0; flags && k < STEP_N_FLAGS; k++)
         if (flags & (1u << k)) {
             if (!first)
                 *p++ = '|';
-            p = put_str(p, names[k], len[k]);
+            p = put_str(p, step_flag_names[k], step_flag_len[k]);
             first = 0;
         }
     return p;
@@ -301,14 +302,14 @@ static char *put_flags(char *p, unsigned flags)
 /* One row into p (room for STEP_ROW_MAX bytes); the end. */
 static char *step_row(char *p, const fcsim_step *s)
 {
-    unsigned mode = (unsigned)s->mode < 6 ? (unsigned)s->mode : 0;
+    unsigned mode = (unsigned)s->mode < STEP_N_MODES ? (unsigned)s->mode : 0;
     PUT_FIXED(p, s->time_s, 3);
     PUT_FIXED(p, s->speed_kmh, 4);
     PUT_FIXED(p, s->accel_mps2, 4);
     PUT_FIXED(p, s->distance_m, 3);
     *p++ = s->gear;
     *p++ = ',';
-    p = put_str(p, mode_names[mode], mode_len[mode]);
+    p = put_str(p, step_mode_names[mode], step_mode_len[mode]);
     *p++ = ',';
     PUT_FIXED(p, s->wheel_force_n, 2);
     PUT_FIXED(p, s->wheel_kw, 4);

@@ -20,12 +20,9 @@
 #include "roadload.h"
 #include "table.h"
 #include "vehicle.h"
+#include "util.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define RPM_TO_RAD (2 * M_PI / 60)
+#define RPM_TO_RAD UTIL_RPM_TO_RAD
 
 /* ------------------------------------------------------------------ */
 /* The prepared model                                                   */
@@ -46,7 +43,6 @@ typedef struct model {
     double idle_rpm, max_rpm, inertia;
     double rise, fall;  /* floor rate limits, rpm/s (HUGE_VAL: none) */
     double density, lhv;
-    const fcsim_vehicle *vehicle;
 } model;
 
 static void model_free(model *m)
@@ -68,7 +64,6 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
     memset(m, 0, sizeof *m);
     if (st != FCSIM_OK)
         return st;
-    m->vehicle = v;
     m->road.mass = p->vehicle_mass_kg;
     m->road.f0 = p->vehicle_rolling_coeff;
     m->road.g = p->vehicle_gravity_m_s2;
@@ -141,7 +136,7 @@ typedef struct run {
     const char *source;     /* cycle name for messages */
     int has_hyd;            /* the cycle has a hyd_kw column */
     size_t c_tc, c_held, c_fl, c_fx, c_fy; /* lookup caches */
-    double n_prev, w_prev;  /* engine speed of the last interval */
+    double n_prev;          /* engine speed of the last interval, rpm */
     double dist, fuel_g;
     double e[E_N];
     unsigned long intervals, n_over, n_speed, n_neutral, n_lift, n_bad;
@@ -159,6 +154,7 @@ typedef struct interval {
     double t_req;           /* turbine torque the wheels need (traction) */
     int traction;           /* drive or creep */
     double floor;           /* engine speed floor, rpm */
+    double lift_need;       /* engine speed the lift flow needs (0: none) */
     unsigned flags;
     fcsim_mode mode;
     double n_e, w_e, inv_w; /* engine speed, rpm, rad/s, 1/(rad/s) */
@@ -191,20 +187,17 @@ static void step_roadload(const model *m, const cycle_row *a,
                   &iv->rl);
 }
 
-/* The floor moves from the last engine speed by at most the rate limits;
- * a lift whose flow the limited floor cannot supply is lift-limited. */
-static void limit_floor_rate(const run *r, double need, interval *iv)
+/* The floor moves from the last engine speed by at most the rate
+ * limits. */
+static void limit_floor_rate(const run *r, interval *iv)
 {
     const model *m = r->m;
     double up = r->n_prev + m->rise * iv->dt;
     double down = r->n_prev - m->fall * iv->dt;
-    if (iv->floor > up) {
+    if (iv->floor > up)
         iv->floor = up;
-        if (need > up)
-            iv->flags |= FCSIM_FLAG_LIFT;
-    } else if (iv->floor < down) {
+    else if (iv->floor < down)
         iv->floor = down;
-    }
 }
 
 /* Engine speed floor: idle, or what lifting needs, within the rate
@@ -215,6 +208,7 @@ static int step_speed_floor(const run *r, const cycle_row *b, interval *iv,
     const model *m = r->m;
     double need = 0;
     iv->floor = m->idle_rpm;
+    iv->lift_need = 0;
     if (b->lift > 0) {
         if (isnan(m->hyd.lift_area) || !(m->hyd.disp_cc > 0)) {
             err_set(err, FCSIM_EINPUT, r->source, b->line, b->lift_col,
@@ -230,12 +224,11 @@ static int step_speed_floor(const run *r, const cycle_row *b, interval *iv,
             iv->floor = need;
         if (!isnan(m->hyd.lift_rpm) && m->hyd.lift_rpm > iv->floor)
             iv->floor = m->hyd.lift_rpm;
-        if (iv->floor > m->max_rpm) {
+        if (iv->floor > m->max_rpm)
             iv->floor = m->max_rpm;
-            iv->flags |= FCSIM_FLAG_LIFT;
-        }
+        iv->lift_need = need;
     }
-    limit_floor_rate(r, need, iv);
+    limit_floor_rate(r, iv);
     return 0;
 }
 
@@ -247,7 +240,7 @@ static void converter_held(run *r, interval *iv)
     iv->n_e = iv->floor;
     iv->nu = pt.nu;
     iv->t_pump = pt.t_pump * r->m->tc_factor;
-    iv->t_turb = pt.mu * pt.t_pump;
+    iv->t_turb = pt.mu * iv->t_pump; /* of the scaled pump torque */
 }
 
 /* Engine speed and converter torques for the interval's mode. */
@@ -322,7 +315,8 @@ static void step_engine(run *r, interval *iv)
 {
     const model *m = r->m;
     double t_max, t_fuel;
-    iv->t_inertia = m->inertia * (iv->w_e - r->w_prev) * iv->inv_dt;
+    iv->t_inertia =
+        m->inertia * (iv->w_e - r->n_prev * RPM_TO_RAD) * iv->inv_dt;
     iv->t_e = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
     t_max = curve_eval(m->full_load, iv->n_e, &r->c_fl);
     t_fuel = iv->t_e;
@@ -338,7 +332,6 @@ static void step_engine(run *r, interval *iv)
     if (iv->fuel_rate < 0)
         iv->fuel_rate = 0;
     r->n_prev = iv->n_e;
-    r->w_prev = iv->w_e;
 }
 
 /* Energy audit, counters, distance and fuel. */
@@ -426,6 +419,8 @@ static int run_interval(run *r, const cycle_row *a, const cycle_row *b,
     if (step_speed_floor(r, b, &iv, err) < 0)
         return -1;
     step_converter(r, &iv);
+    if (iv.lift_need > iv.n_e) /* the pump cannot deliver the lift flow */
+        iv.flags |= FCSIM_FLAG_LIFT;
     step_hydraulics(r, b, &iv);
     step_auxiliaries(r, &iv);
     step_engine(r, &iv);
@@ -497,7 +492,6 @@ static fcsim_status run_rows(const fcsim_vehicle *v, next_row_fn next,
     r.user = user;
     r.first_bad = NAN;
     r.n_prev = m.idle_rpm;
-    r.w_prev = m.idle_rpm * RPM_TO_RAD;
     got = next(ctx, &a, err);
     if (got > 0) {
         r.t0 = a.t;

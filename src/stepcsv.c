@@ -6,6 +6,7 @@
 #include "csv.h"
 #include "err.h"
 #include "fcsim.h"
+#include "stepnames.h"
 
 enum {
     SC_TIME, SC_SPEED, SC_ACCEL, SC_DIST, SC_GEAR, SC_MODE, SC_FORCE,
@@ -71,16 +72,14 @@ static int parse_gear(const step_reader *r, fcsim_step *s, fcsim_error *err)
 
 static int parse_mode(const step_reader *r, fcsim_step *s, fcsim_error *err)
 {
-    static const char *const names[] = {"stop",  "stall", "drive",
-                                        "creep", "brake", "neutral"};
     const csv_field *f;
     int i;
     s->mode = FCSIM_MODE_STOP;
     if (r->col[SC_MODE] < 0)
         return 0;
     f = field_of(r, SC_MODE);
-    for (i = 0; i < 6; i++)
-        if (strcmp(f->s, names[i]) == 0) {
+    for (i = 0; i < STEP_N_MODES; i++)
+        if (strcmp(f->s, step_mode_names[i]) == 0) {
             s->mode = (fcsim_mode)i;
             return 0;
         }
@@ -91,8 +90,6 @@ static int parse_mode(const step_reader *r, fcsim_step *s, fcsim_error *err)
 /* "overload|overspeed|neutral|lift" in any combination, or empty. */
 static int parse_flags(const step_reader *r, fcsim_step *s, fcsim_error *err)
 {
-    static const char *const names[] = {"overload", "overspeed", "neutral",
-                                        "lift"};
     const char *p;
     s->flags = 0;
     if (r->col[SC_FLAGS] < 0)
@@ -101,8 +98,8 @@ static int parse_flags(const step_reader *r, fcsim_step *s, fcsim_error *err)
     while (*p) {
         size_t n = strcspn(p, "|");
         unsigned k;
-        for (k = 0; k < 4; k++)
-            if (strlen(names[k]) == n && strncmp(p, names[k], n) == 0)
+        for (k = 0; k < STEP_N_FLAGS; k++)
+            if (step_flag_len[k] == n && strncmp(p, step_flag_names[k], n) == 0)
                 break;
         if (k == 4)
             return bad_field(r, SC_FLAGS,

@@ -192,10 +192,15 @@ static void widen(double *lo, double *hi)
         *lo = *hi;
         *hi = t;
     }
-    if (*hi - *lo <= 1e-9 * fmax(fabs(*lo), fabs(*hi))) {
-        double d = fabs(*lo) > 0 ? 0.1 * fabs(*lo) : 1;
+    if (*hi - *lo <= 1e-9 * fmax(fabs(*lo), fabs(*hi)) ||
+        *hi - *lo < 1e-200) { /* also ranges whose ticks would underflow */
+        double d = fabs(*lo) > 1e-200 ? 0.1 * fabs(*lo) : 1;
         *lo -= d;
         *hi += d;
+    }
+    if (!isfinite(*hi - *lo)) { /* a range beyond the doubles */
+        *lo = -1e300;
+        *hi = 1e300;
     }
 }
 

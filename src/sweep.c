@@ -112,12 +112,15 @@ static int expand_range(dim *d, const char *spec, const char *where,
                 "STEP must be non-zero and lead from START to STOP");
         return -1;
     }
-    n = (size_t)floor((v[1] - v[0]) / v[2] + 1e-9) + 1;
-    if (n > SWEEP_MAX_VALUES) {
-        err_set(err, FCSIM_EARG, where, 0, 0,
-                "the range has %zu values; the limit is %d per --vary", n,
-                SWEEP_MAX_VALUES);
-        return -1;
+    {   /* counted as a double first: a tiny STEP must not overflow */
+        double count = floor((v[1] - v[0]) / v[2] + 1e-9) + 1;
+        if (!(count <= SWEEP_MAX_VALUES)) {
+            err_set(err, FCSIM_EARG, where, 0, 0,
+                    "the range has %.3g values; the limit is %d per --vary",
+                    count, SWEEP_MAX_VALUES);
+            return -1;
+        }
+        n = (size_t)count;
     }
     for (i = 0; i < n; i++) {
         char t[40];
@@ -207,6 +210,18 @@ fcsim_status fcsim_sweep_vary(fcsim_sweep *s, const char *spec,
         return err_nomem(err, where);
     memcpy(d.name, spec, (size_t)(eq - spec));
     d.name[eq - spec] = '\0';
+    {
+        size_t k;
+        for (k = 0; k < s->ndims; k++)
+            if (strcmp(s->dims[k].name, d.name) == 0) {
+                err_set(err, FCSIM_EARG, where, 0, 0,
+                        "%s is varied twice; give all its values in one "
+                        "--vary",
+                        d.name);
+                free(d.name);
+                return FCSIM_EARG;
+            }
+    }
     rc = !vehicle_is_table(d.name) && strchr(eq + 1, ':')
              ? expand_range(&d, eq + 1, where, err)
              : expand_list(&d, eq + 1, where, err);

@@ -4,6 +4,12 @@
 
 #include <stddef.h>
 
+/* rad/s per rpm */
+#define UTIL_RPM_TO_RAD (2 * 3.14159265358979323846 / 60)
+
+/* A blank inside a line: space or tab. */
+static inline int util_is_blank(char c) { return c == ' ' || c == '\t'; }
+
 /* malloc'd copy of s (NULL when out of memory). */
 char *util_strdup(const char *s);
 

@@ -195,6 +195,33 @@ TEST(run_stall_and_neutral_standstill)
     CHECK_REL(cap.last.fuel_g_per_h, 400, 1e-13); /* 0 Nm, clamped 1000 rpm */
 }
 
+/* converter.capacity_factor 2 scales mp1000 in every mode: stall at idle
+ * T_p = 2*40*0.64 = 51.2 Nm with turbine 2*51.2; creep (n_t 200 rpm,
+ * towing 100 N: T_t = 5 Nm) nu' = 0.25, T_p = 2*30*0.64 = 38.4 Nm, turbine
+ * 1.75*38.4 >= 5 Nm, and the surplus goes to the brakes. */
+TEST(run_capacity_factor_in_held_modes)
+{
+    static const char *const f2[] = {"converter.capacity_factor=2",
+                                     "vehicle.towing_force_n=100", NULL};
+    static const char stall[] = "time_s,speed_kmh,gear\n0,0,F\n1,0,F\n";
+    static const char creep[] = "time_s,speed_kmh\n0,3.7699111843077517\n"
+                                "1,3.7699111843077517\n";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(run_text(FIX "simple.ini", f2, stall, &cap, &s, &err) == 0);
+    CHECK(cap.last.mode == FCSIM_MODE_STALL);
+    CHECK_REL(cap.last.pump_torque_nm, 51.2, 1e-13);
+    CHECK_REL(cap.last.turbine_torque_nm, 2 * 51.2, 1e-13);
+    CHECK(run_text(FIX "simple.ini", f2, creep, &cap, &s, &err) == 0);
+    CHECK(cap.last.mode == FCSIM_MODE_CREEP);
+    CHECK_REL(cap.last.pump_torque_nm, 38.4, 1e-13);
+    CHECK_REL(cap.last.turbine_torque_nm, 1.75 * 38.4, 1e-13);
+    CHECK_REL(s.energy_kj.creep_brake,
+              (1.75 * 38.4 - 5) * 200 * 2 * PI / 60 / 1000, 1e-12);
+    check_audit(&s);
+}
+
 /* Lift 0.25 m/s of 1000 kg (g = 10) on 50 cm^2 with a 50 cc pump:
  * p = 20 bar, Q = 75 L/min -> 1500 rpm, P = 2.5 kW = m g v, T = 15.915 Nm,
  * fuel = 200 + 300 + 20*15.9155 g/h. */

@@ -144,6 +144,11 @@ TEST(vehicle_set_and_relations)
     fcsim_vehicle_free(v);
     CHECK(fcsim_vehicle_check(c, &err) == FCSIM_OK); /* tables shared, alive */
     /* an empty value restores a default */
+    CHECK(fcsim_vehicle_set(c, "fuel.density_kg_per_l=0.9", NULL, &err) ==
+          FCSIM_OK);
+    CHECK(fcsim_vehicle_get(c, "fuel.density_kg_per_l", &x, &err) ==
+              FCSIM_OK &&
+          x == 0.9);
     CHECK(fcsim_vehicle_set(c, "fuel.density_kg_per_l=", NULL, &err) ==
           FCSIM_OK);
     CHECK(fcsim_vehicle_get(c, "fuel.density_kg_per_l", &x, &err) ==

@@ -1,7 +1,7 @@
 run -h
 exit_is 0
 for o in --steps --set --format --no-header --expect-lph --strict --help --version; do
-    stdout_has -- "$o"
+    stdout_has "$o"
 done
 for k in mass_kg rolling_coeff wheel_radius_m frontal_area_m2 drag_coeff \
          rotating_mass_factor towing_force_n gear_ratio_forward table \
