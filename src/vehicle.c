@@ -353,10 +353,13 @@ typedef struct loc {
     const char *dir;  /* folder that relative table paths start from */
 } loc;
 
-static const char *range_text(const pdef *d, char *buf, size_t size)
+/* The valid range as text; a wide range from 0 reads "> 0" unless x is
+ * above it. */
+static const char *range_text(const pdef *d, double x, char *buf,
+                              size_t size)
 {
     const fcsim_param_info *in = &d->info;
-    if (in->hi >= 1e4 && in->lo == 0)
+    if (in->hi >= 1e4 && in->lo == 0 && !(x > in->hi))
         snprintf(buf, size, "%s", in->lo_open ? "> 0" : ">= 0");
     else
         snprintf(buf, size, "%s%g, %g%s", in->lo_open ? "(" : "[", in->lo,
@@ -383,7 +386,7 @@ static int parse_number(int id, const char *text, const loc *l, double *out,
         err_set(err, FCSIM_EINPUT, l->path, l->line, l->col,
                 "[%s] %s = %g is out of range; it must be %s%s%s (%s)",
                 d->info.section, d->info.key, x,
-                range_text(d, range, sizeof range),
+                range_text(d, x, range, sizeof range),
                 strcmp(d->info.unit, "-") ? " " : "",
                 strcmp(d->info.unit, "-") ? d->info.unit : "", d->info.help);
         return -1;
