@@ -117,8 +117,10 @@ typedef struct fcsim_vehicle fcsim_vehicle;
  * unknown names get the nearest valid name as a hint); relations between
  * keys (idle < rated <= max speed, ...) are checked when a run starts, so
  * that fcsim_vehicle_set can change several keys first.
- * Returns FCSIM_OK, FCSIM_EINPUT (bad content), FCSIM_EIO (cannot read a
- * file), FCSIM_ENOMEM, FCSIM_EARG (NULL path or out).
+ * Returns FCSIM_OK, FCSIM_EINPUT (bad content, including a table or
+ * include that cannot be read: the error names the line that gives its
+ * path), FCSIM_EIO (ini_path itself cannot be read), FCSIM_ENOMEM,
+ * FCSIM_EARG (NULL path or out).
  * On success *out owns a vehicle to be freed with fcsim_vehicle_free. */
 fcsim_status fcsim_vehicle_load(const char *ini_path, fcsim_vehicle **out,
                                 fcsim_error *err);
@@ -133,13 +135,13 @@ fcsim_status fcsim_vehicle_load_memfs(const char *ini_path,
  * current directory (as a shell argument is) or looked up in the memfs
  * the vehicle was loaded from.  Errors name `origin` (e.g. "--set") as
  * their path; origin may be NULL ("--set").  On failure the vehicle is
- * unchanged.  Returns FCSIM_OK, FCSIM_EINPUT, FCSIM_EIO, FCSIM_ENOMEM,
- * FCSIM_EARG. */
+ * unchanged.  Returns FCSIM_OK, FCSIM_EINPUT (also for a table that
+ * cannot be read), FCSIM_ENOMEM, FCSIM_EARG. */
 fcsim_status fcsim_vehicle_set(fcsim_vehicle *vehicle, const char *assignment,
                                const char *origin, fcsim_error *err);
 
 /* Check the relations between keys (what a run would check first).
- * Returns FCSIM_OK or FCSIM_EINPUT. */
+ * Returns FCSIM_OK, FCSIM_EINPUT or FCSIM_EARG (NULL vehicle). */
 fcsim_status fcsim_vehicle_check(const fcsim_vehicle *vehicle,
                                  fcsim_error *err);
 
@@ -218,7 +220,9 @@ void fcsim_cycle_free(fcsim_cycle *cycle);
 #define FCSIM_FLAG_OVERLOAD 1u  /* engine torque above the full-load curve */
 #define FCSIM_FLAG_OVERSPEED 2u /* engine speed above max_rpm             */
 #define FCSIM_FLAG_NEUTRAL 4u   /* traction demanded with gear N          */
-#define FCSIM_FLAG_LIFT 8u      /* lift flow needs more than max_rpm      */
+#define FCSIM_FLAG_LIFT 8u      /* the pump cannot deliver the lift flow
+                                 * at the engine speed (max_rpm, or the
+                                 * run-up limit of the speed floor)     */
 
 /* What the converter does in an interval. */
 typedef enum fcsim_mode {
@@ -348,8 +352,9 @@ fcsim_status fcsim_sweep_new(const fcsim_vehicle *base, int zip,
  * rounded to 12 significant digits, and the text shown is the text used).
  * Table keys take a list of paths (relative to the current folder).
  * Returns FCSIM_OK; FCSIM_EARG for a malformed spec or --zip lists of
- * different lengths; FCSIM_EINPUT/FCSIM_EIO/FCSIM_ENOMEM when a value is
- * invalid or a table cannot be loaded.  err->path names "--vary SPEC". */
+ * different lengths, or a key varied twice; FCSIM_EINPUT for an unknown
+ * key, an invalid value or a table that cannot be loaded; FCSIM_ENOMEM.
+ * err->path names "--vary SPEC". */
 fcsim_status fcsim_sweep_vary(fcsim_sweep *sweep, const char *spec,
                               fcsim_error *err);
 
@@ -409,7 +414,7 @@ typedef int (*fcsim_emit_fn)(void *user, const char *text, size_t len);
 /* Write the whole cycle through `emit` (a header comment with every
  * option, then the rows).  FCSIM_OK, FCSIM_EINPUT (the lap does not fit
  * in 3600/cycles-per-hour seconds, or the step does not divide it),
- * FCSIM_ESTOPPED (emit returned non-zero), FCSIM_EARG. */
+ * FCSIM_ENOMEM, FCSIM_ESTOPPED (emit returned non-zero), FCSIM_EARG. */
 fcsim_status fcsim_vdi2198_write(const fcsim_vdi2198 *gen, fcsim_emit_fn emit,
                                  void *user, fcsim_error *err);
 
@@ -471,8 +476,9 @@ fcsim_status fcsim_steps_read_buffer(const char *data, size_t len,
 
 /* A copy of a vehicle's full-load curve and fuel map, evaluated as a run
  * evaluates them (a bsfc map becomes a fuel-rate map with the 0 Nm idle
- * row).  Independent of the vehicle once created.  FCSIM_OK, FCSIM_ENOMEM
- * or FCSIM_EARG; free with fcsim_engine_map_free.  The functions below
+ * row).  Independent of the vehicle once created.  FCSIM_OK, FCSIM_EINPUT
+ * (the vehicle fails fcsim_vehicle_check, e.g. a table is missing),
+ * FCSIM_ENOMEM or FCSIM_EARG; free with fcsim_engine_map_free.  The functions below
  * give NaN (or 0 points) for a NULL map. */
 typedef struct fcsim_engine_map fcsim_engine_map;
 
@@ -527,7 +533,8 @@ typedef struct fcsim_plot fcsim_plot;
  * from_s < to_s otherwise).  vehicle may be NULL: no engine-map chart,
  * fuel density 0.836 kg/L and heating value 42.8 MJ/kg; else its tables
  * and fuel data are copied (it may be freed afterwards).  FCSIM_OK,
- * FCSIM_ENOMEM, FCSIM_EARG (bad window).  Free with fcsim_plot_free. */
+ * FCSIM_EINPUT (the vehicle fails fcsim_vehicle_check), FCSIM_ENOMEM,
+ * FCSIM_EARG (bad window).  Free with fcsim_plot_free. */
 fcsim_status fcsim_plot_new(const fcsim_vehicle *vehicle, double from_s,
                             double to_s, fcsim_plot **out, fcsim_error *err);
 

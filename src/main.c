@@ -43,10 +43,11 @@ static void print_keys(FILE *f)
 {
     size_t i;
     const char *section = "";
-    fprintf(f, "\nvehicle.ini keys (* required, (x) default, [table] CSV path):\n");
+    fprintf(f, "\nvehicle.ini keys (* required, (x) default, [table] CSV path; "
+               "valid range):\n");
     for (i = 0; i < fcsim_param_count(); i++) {
         const fcsim_param_info *p = fcsim_param(i);
-        char def[64] = "";
+        char def[64] = "", range[64];
         if (strcmp(p->section, section) != 0) {
             fprintf(f, "  [%s]\n", p->section);
             section = p->section;
@@ -57,7 +58,13 @@ static void print_keys(FILE *f)
             snprintf(def, sizeof def, "(%g)", p->default_value);
         else if (p->kind == FCSIM_PARAM_TABLE)
             snprintf(def, sizeof def, "[table] *");
-        fprintf(f, "    %-30s %-10s %-9s %s\n", p->key, def, p->unit, p->help);
+        if (p->kind == FCSIM_PARAM_TABLE)
+            snprintf(range, sizeof range, "-");
+        else
+            snprintf(range, sizeof range, "%s%g, %g%s", p->lo_open ? "(" : "[",
+                     p->lo, p->hi, p->hi_open ? ")" : "]");
+        fprintf(f, "    %-28s %-9s %-8s %-15s %s\n", p->key, def, p->unit,
+                range, p->help);
     }
 }
 

@@ -614,7 +614,7 @@ static int load_file(fcsim_vehicle *v, const char *path, int depth,
     }
     st = lineio_open(&io, c.path, v->fs, "vehicle", err);
     if (st != FCSIM_OK) {
-        if (from) {
+        if (from && st == FCSIM_EIO) {
             char reason[FCSIM_MESSAGE_MAX];
             snprintf(reason, sizeof reason, "%s", err->message);
             err_set(err, FCSIM_EINPUT, from->path, from->line, from->col,
