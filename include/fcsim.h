@@ -478,8 +478,8 @@ fcsim_status fcsim_steps_read_buffer(const char *data, size_t len,
  * evaluates them (a bsfc map becomes a fuel-rate map with the 0 Nm idle
  * row).  Independent of the vehicle once created.  FCSIM_OK, FCSIM_EINPUT
  * (the vehicle fails fcsim_vehicle_check, e.g. a table is missing),
- * FCSIM_ENOMEM or FCSIM_EARG; free with fcsim_engine_map_free.  The functions below
- * give NaN (or 0 points) for a NULL map. */
+ * FCSIM_ENOMEM or FCSIM_EARG; free with fcsim_engine_map_free.  The
+ * functions below give NaN (or 0 points) for a NULL map. */
 typedef struct fcsim_engine_map fcsim_engine_map;
 
 fcsim_status fcsim_engine_map_new(const fcsim_vehicle *vehicle,
