@@ -457,3 +457,48 @@ TEST(run_extreme_inputs_stay_finite)
             check_audit(&s);
         }
 }
+
+/* Every numeric key alone at each end of its valid range (the nearest
+ * double inside an open bound) on a cycle with lifting, lowering, reverse
+ * and grades: the run either stops on a key relation (FCSIM_EINPUT) or
+ * gives finite steps and summary.  (capacity_factor = 1e-300 once gave a
+ * NaN engine power.) */
+TEST(run_every_key_at_its_range_ends_stays_finite)
+{
+    static const char cyc[] = "time_s,speed_kmh,gear,lift_mps,grade_pct,steer\n"
+                              "0,0,N,0,0,0\n1,0,F,0.4,0,0\n2,0,F,-0.45,0,0\n"
+                              "3,6,R,0,-20,1\n4,0,R,0,0,1\n5,15,F,0,20,0.2\n"
+                              "6,19,F,0,0,0\n7,0,F,0,0,0\n8,0,N,0,0,0\n";
+    size_t i, runs = 0;
+    int end;
+    for (i = 0; i < fcsim_param_count(); i++) {
+        const fcsim_param_info *p = fcsim_param(i);
+        if (p->kind == FCSIM_PARAM_TABLE)
+            continue;
+        for (end = 0; end < 2; end++) {
+            double x = end ? p->hi : p->lo;
+            char set[160];
+            const char *sets[] = {set, NULL};
+            capture cap;
+            fcsim_summary s;
+            fcsim_error err;
+            if (end ? p->hi_open : p->lo_open)
+                x = nextafter(x, end ? -HUGE_VAL : HUGE_VAL);
+            snprintf(set, sizeof set, "%s.%s=%.17g", p->section, p->key, x);
+            memset(&err, 0, sizeof err);
+            if (run_text("data/tmsn-alf-3500/vehicle.ini", sets, cyc, &cap,
+                         &s, &err) != 0) {
+                CHECK(err.status == FCSIM_EINPUT);
+                continue;
+            }
+            runs++;
+            CHECK(cap.finite);
+            CHECK(isfinite(s.fuel_g) && isfinite(s.fuel_l_per_h) &&
+                  isfinite(s.mean_engine_kw) &&
+                  isfinite(s.energy_kj.engine_work) &&
+                  isfinite(s.energy_kj.auxiliaries) &&
+                  isfinite(s.energy_kj.fuel));
+        }
+    }
+    CHECK(runs >= 60); /* most ends are runnable, not relation errors */
+}
