@@ -48,7 +48,6 @@ void csv_close(csv_reader *r)
     r->text = NULL;
 }
 
-#define is_blank util_is_blank
 
 /* Fail with a located message; returns -1. */
 static int fail(const csv_reader *r, long col, const char *msg,
@@ -87,7 +86,7 @@ static size_t unquote(csv_reader *r, char *t, size_t i, size_t len,
     }
     t[o] = '\0';
     r->field[r->nfields - 1].len = o - *out;
-    while (i < len && is_blank(t[i]))
+    while (i < len && util_is_blank(t[i]))
         i++;
     if (i < len && t[i] != ',') {
         fail(r, (long)i + 1,
@@ -111,7 +110,7 @@ static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
     r->line_end_col = (long)len + 1;
     for (;;) {
         csv_field *f;
-        while (i < len && is_blank(t[i]))
+        while (i < len && util_is_blank(t[i]))
             i++;
         if (r->nfields == FCSIM_MAX_FIELDS)
             return fail(r, (long)i + 1,
@@ -134,7 +133,7 @@ static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
                             "stray '\"' inside an unquoted field; quote the "
                             "whole field or remove it",
                             err);
-            while (e > i && is_blank(t[e - 1]))
+            while (e > i && util_is_blank(t[e - 1]))
                 e--;
             t[e] = '\0';
             f->s = t + i;
@@ -156,7 +155,7 @@ int csv_next_line(csv_reader *r, const char **line, size_t *len,
         if (got <= 0)
             return got;
         r->line = r->io.lineno;
-        while (i < *len && is_blank((*line)[i]))
+        while (i < *len && util_is_blank((*line)[i]))
             i++;
         if (i < *len && (*line)[i] != '#')
             return 1;

@@ -166,7 +166,6 @@ static int parse_grade(cycle_reader *r, cycle_row *row, fcsim_error *err)
     return 0;
 }
 
-#define is_blank util_is_blank
 
 /* Scan one field of the fast path at *pp; 0 when the line needs the
  * general path. */
@@ -175,7 +174,7 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
 {
     const char *p = *pp;
     if (c == CC_GEAR) {
-        if (p < end && *p != ',' && !is_blank(*p)) {
+        if (p < end && *p != ',' && !util_is_blank(*p)) {
             char g = (char)(*p & ~0x20);
             if (g != 'F' && g != 'R' && g != 'N')
                 return 0;
@@ -210,13 +209,13 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
     v[CC_GRADE] = v[CC_LIFT] = v[CC_STEER] = v[CC_HYD] = 0;
     for (f = 0; f < r->width; f++) {
         int c = r->fieldcol[f];
-        while (p < end && is_blank(*p))
+        while (p < end && util_is_blank(*p))
             p++;
         if (c == CC_LIFT)
             lift_col = (long)(p - s) + 1;
         if (!fast_field(r, c, &p, end, v, &gear))
             return 0;
-        while (p < end && is_blank(*p))
+        while (p < end && util_is_blank(*p))
             p++;
         if (f + 1 < r->width) {
             if (p >= end || *p != ',')

@@ -9,14 +9,13 @@
 
 #define INI_NAME_MAX 128
 
-#define is_blank util_is_blank
 
 /* Trim blanks from both ends of s[*b..*e). */
 static void trim(const char *s, size_t *b, size_t *e)
 {
-    while (*b < *e && is_blank(s[*b]))
+    while (*b < *e && util_is_blank(s[*b]))
         (*b)++;
-    while (*e > *b && is_blank(s[*e - 1]))
+    while (*e > *b && util_is_blank(s[*e - 1]))
         (*e)--;
 }
 
@@ -26,7 +25,7 @@ static size_t comment_start(const char *s, size_t from, size_t len)
 {
     size_t i;
     for (i = from; i < len; i++)
-        if ((s[i] == ';' || s[i] == '#') && (i == from || is_blank(s[i - 1])))
+        if ((s[i] == ';' || s[i] == '#') && (i == from || util_is_blank(s[i - 1])))
             return i;
     return len;
 }
@@ -60,7 +59,7 @@ static int parse_section(ini_state *st, const char *s, size_t i, size_t len,
     if (e - b > INI_NAME_MAX)
         return syntax(st, (long)b + 1, "section name is too long", err);
     rest = (size_t)(close - s) + 1;
-    while (rest < len && is_blank(s[rest]))
+    while (rest < len && util_is_blank(s[rest]))
         rest++;
     if (rest < len && s[rest] != ';' && s[rest] != '#')
         return syntax(st, (long)rest + 1,
@@ -91,7 +90,7 @@ static int parse_pair(ini_state *st, const char *s, size_t i, size_t len,
     if (kb == ke)
         return syntax(st, (long)i + 1, "missing key before '='", err);
     vb = (size_t)(eq - s) + 1;
-    while (vb < len && is_blank(s[vb]))
+    while (vb < len && util_is_blank(s[vb]))
         vb++;
     if (vb < len && s[vb] == '"') {
         const char *q = memchr(s + vb + 1, '"', len - vb - 1);
@@ -101,7 +100,7 @@ static int parse_pair(ini_state *st, const char *s, size_t i, size_t len,
                           "unterminated quoted value; add the closing '\"'",
                           err);
         after = (size_t)(q - s) + 1;
-        while (after < len && is_blank(s[after]))
+        while (after < len && util_is_blank(s[after]))
             after++;
         if (after < len && s[after] != ';' && s[after] != '#')
             return syntax(st, (long)after + 1,
@@ -145,7 +144,7 @@ int ini_parse(lineio *io, ini_handler handler, void *user, fcsim_error *err)
             rc = got;
             break;
         }
-        while (i < len && is_blank(s[i]))
+        while (i < len && util_is_blank(s[i]))
             i++;
         if (i == len || s[i] == ';' || s[i] == '#')
             continue;

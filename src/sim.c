@@ -22,7 +22,6 @@
 #include "vehicle.h"
 #include "util.h"
 
-#define RPM_TO_RAD UTIL_RPM_TO_RAD
 
 /* ------------------------------------------------------------------ */
 /* The prepared model                                                   */
@@ -265,7 +264,7 @@ static void step_converter(run *r, interval *iv)
         return;
     }
     iv->n_t = g->rpm_per_mps * iv->v;
-    iv->w_t = iv->n_t * RPM_TO_RAD;
+    iv->w_t = iv->n_t * UTIL_RPM_TO_RAD;
     if (!(iv->rl.force > 0)) {
         iv->mode = FCSIM_MODE_BRAKE;
         converter_held(r, iv);
@@ -296,7 +295,7 @@ static void step_converter(run *r, interval *iv)
 static void step_hydraulics(const run *r, const cycle_row *b, interval *iv)
 {
     const model *m = r->m;
-    iv->w_e = iv->n_e * RPM_TO_RAD;
+    iv->w_e = iv->n_e * UTIL_RPM_TO_RAD;
     iv->inv_w = 1 / iv->w_e;
     iv->hyd_kw = r->has_hyd ? b->hyd_kw
                             : hyd_power_kw(&m->hyd, iv->n_e, b->lift, b->steer);
@@ -316,7 +315,7 @@ static void step_engine(run *r, interval *iv)
     const model *m = r->m;
     double t_max, t_fuel;
     iv->t_inertia =
-        m->inertia * (iv->w_e - r->n_prev * RPM_TO_RAD) * iv->inv_dt;
+        m->inertia * (iv->w_e - r->n_prev * UTIL_RPM_TO_RAD) * iv->inv_dt;
     iv->t_e = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
     t_max = curve_eval(m->full_load, iv->n_e, &r->c_fl);
     t_fuel = iv->t_e;
@@ -472,26 +471,22 @@ static void summarize(const run *r, double t_end, fcsim_summary *s)
     e->fuel = r->fuel_g * m->lhv;
 }
 
-static fcsim_status run_rows(const fcsim_vehicle *v, next_row_fn next,
-                             void *ctx, const char *source, int has_hyd,
+static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
+                             const char *source, int has_hyd,
                              fcsim_step_fn on_step, void *user,
                              fcsim_summary *summary, fcsim_error *err)
 {
-    model m;
     run r;
     cycle_row a, b;
     int got;
-    fcsim_status st = model_prepare(v, &m, err);
-    if (st != FCSIM_OK)
-        return st;
     memset(&r, 0, sizeof r);
-    r.m = &m;
+    r.m = m;
     r.source = source;
     r.has_hyd = has_hyd;
     r.on_step = on_step;
     r.user = user;
     r.first_bad = NAN;
-    r.n_prev = m.idle_rpm;
+    r.n_prev = m->idle_rpm;
     got = next(ctx, &a, err);
     if (got > 0) {
         r.t0 = a.t;
@@ -509,7 +504,6 @@ static fcsim_status run_rows(const fcsim_vehicle *v, next_row_fn next,
                 "one interval");
     if (got == 0 && r.intervals > 0)
         summarize(&r, a.t, summary);
-    model_free(&m);
     return got == 0 && r.intervals > 0 ? FCSIM_OK : err->status;
 }
 
@@ -539,14 +533,21 @@ fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
 {
     fcsim_error local;
     mem_src src;
+    model m;
+    fcsim_status st;
     if (!err)
         err = &local;
     if (!v || !c || !summary)
         return err_set(err, FCSIM_EARG, NULL, 0, 0, "fcsim_run: NULL argument");
+    st = model_prepare(v, &m, err);
+    if (st != FCSIM_OK)
+        return st;
     src.c = c;
     src.i = 0;
-    return run_rows(v, next_mem, &src, c->name, c->has_hyd, on_step, user,
-                    summary, err);
+    st = run_rows(&m, next_mem, &src, c->name, c->has_hyd, on_step, user,
+                  summary, err);
+    model_free(&m);
+    return st;
 }
 
 fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
@@ -555,20 +556,22 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
 {
     fcsim_error local;
     cycle_reader rd;
+    model m;
     fcsim_status st;
     if (!err)
         err = &local;
     if (!v || !path || !summary)
         return err_set(err, FCSIM_EARG, NULL, 0, 0,
                        "fcsim_run_file: NULL argument");
-    st = fcsim_vehicle_check(v, err);
+    st = model_prepare(v, &m, err); /* the vehicle first, then the file */
     if (st != FCSIM_OK)
         return st;
     st = cycle_reader_open(&rd, path, err);
-    if (st != FCSIM_OK)
-        return st;
-    st = run_rows(v, next_file, &rd, path, rd.col[CC_HYD] >= 0, on_step, user,
-                  summary, err);
-    cycle_reader_close(&rd);
+    if (st == FCSIM_OK) {
+        st = run_rows(&m, next_file, &rd, path, rd.col[CC_HYD] >= 0, on_step,
+                      user, summary, err);
+        cycle_reader_close(&rd);
+    }
+    model_free(&m);
     return st;
 }

@@ -23,6 +23,16 @@ char *fuzz_strndup(const char *s, size_t n)
     return d;
 }
 
+void fuzz_one_file(fcsim_memfs *fs, fcsim_memfile *f, const char *path,
+                   const uint8_t *data, size_t size)
+{
+    f->path = path;
+    f->data = (const char *)data;
+    f->len = size;
+    fs->files = f;
+    fs->count = 1;
+}
+
 void fuzz_check_error(const fcsim_error *e, fcsim_status st)
 {
     FUZZ_CHECK(st != FCSIM_OK);

@@ -28,6 +28,10 @@ void fuzz_fail(const char *what, const char *file, int line);
 /* A copy of s[0..n) with a NUL; aborts when out of memory. */
 char *fuzz_strndup(const char *s, size_t n);
 
+/* Make *fs a memfs of one file, `path` holding data[0..size). */
+void fuzz_one_file(fcsim_memfs *fs, fcsim_memfile *f, const char *path,
+                   const uint8_t *data, size_t size);
+
 /* Check an error record after a call returned `st` (!= FCSIM_OK): same
  * status, a message, NUL-terminated strings, a sane location. */
 void fuzz_check_error(const fcsim_error *e, fcsim_status st);

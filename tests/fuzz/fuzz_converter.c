@@ -20,11 +20,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fcsim_error err;
     fcsim_status st;
     size_t i, j, cache = 0, hcache = 0;
-    f.path = "converter.csv";
-    f.data = (const char *)data;
-    f.len = size;
-    fs.files = &f;
-    fs.count = 1;
+    fuzz_one_file(&fs, &f, "converter.csv", data, size);
     memset(&err, 0, sizeof err);
     st = tc_load("converter.csv", &fs, &tc, &err);
     if (st != FCSIM_OK) {

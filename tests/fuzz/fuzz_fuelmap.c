@@ -54,11 +54,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fcsim_error err;
     fcsim_status st;
     double lo, hi;
-    f.path = "fuel_map.csv";
-    f.data = (const char *)data;
-    f.len = size;
-    fs.files = &f;
-    fs.count = 1;
+    fuzz_one_file(&fs, &f, "fuel_map.csv", data, size);
     memset(&err, 0, sizeof err);
     st = fuelmap_load("fuel_map.csv", &fs, &m, &err);
     if (st != FCSIM_OK) {

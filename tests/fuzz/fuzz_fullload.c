@@ -25,11 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fcsim_status st;
     size_t i, cache = 0;
     double lo, hi;
-    f.path = "full_load.csv";
-    f.data = (const char *)data;
-    f.len = size;
-    fs.files = &f;
-    fs.count = 1;
+    fuzz_one_file(&fs, &f, "full_load.csv", data, size);
     memset(&err, 0, sizeof err);
     st = fullload_load("full_load.csv", &fs, &c, &err);
     if (st != FCSIM_OK) {
