@@ -15,7 +15,7 @@ LIB_SRC := src/err.c src/util.c src/num.c src/lineio.c src/csv.c src/ini.c \
            src/csvtab.c src/table.c src/converter.c src/engine.c \
            src/vehicle.c src/cycle.c src/roadload.c src/driveline.c \
            src/hydraulics.c src/auxiliaries.c src/sim.c src/report.c \
-           src/vdi2198.c src/sweep.c src/batch.c
+           src/vdi2198.c src/sweep.c src/batch.c src/rowpipe.c
 # SVG plots (docs/plots.md)
 LIB_SRC += src/stepcsv.c src/enginemap.c src/svg.c src/plot.c src/plotmap.c \
            src/plotaudit.c
@@ -42,9 +42,16 @@ $(BUILD)/libfcsim.a: $(LIB_OBJ)
 	@echo "  AR      $@"
 	@ar rcs $@ $^
 
+# The command is linked statically when the C library comes as a static
+# archive too (Debian's libc6-dev): loading the shared libc and libm is
+# about 0.2 ms of the reference run's 2 ms (docs/performance.md).  Without
+# the archives, or with LINK=dynamic, it is linked against the shared ones.
+LINK ?= static
 $(BUILD)/fcsim: $(BUILD)/obj/main.o $(BUILD)/libfcsim.a
-	@echo "  LINK    $@"
-	@$(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@
+	@echo "  LINK    $@ ($(LINK))"
+	@if [ "$(LINK)" = static ] && \
+	    $(CC) $(ALL_CFLAGS) -static $^ $(LDLIBS) -o $@ 2>/dev/null; then :; \
+	else $(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@; fi
 
 $(BUILD)/obj/test_%.o: tests/unit/%.c $(HEADERS) tests/unit/check.h \
                        tests/unit/tests.def | $(BUILD)/obj
@@ -90,7 +97,7 @@ ASAN_CC    ?= $(shell command -v clang >/dev/null 2>&1 && echo clang || echo gcc
 ASAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
               -fno-sanitize-recover=all
 asan:
-	$(MAKE) BUILD=build-asan CC=$(ASAN_CC) CFLAGS="$(ASAN_FLAGS)" \
+	$(MAKE) BUILD=build-asan CC=$(ASAN_CC) CFLAGS="$(ASAN_FLAGS)" LINK=dynamic \
 	        build-asan/fcsim build-asan/unit_tests build-asan/xmlcheck \
 	        build-asan/fuzz_replay
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
@@ -98,13 +105,16 @@ asan:
 	        sh tests/run.sh build-asan
 
 # The end-to-end cases (and the unit tests) under valgrind: any error or
-# leak makes the run exit 99, which fails the case.
+# leak makes the run exit 99, which fails the case.  A shared link (in
+# build-leak/): valgrind finds malloc and free through the shared libc.
 VALGRIND := valgrind -q --leak-check=full --show-leak-kinds=all \
             --errors-for-leak-kinds=all --error-exitcode=99
-leakcheck: $(BUILD)/fcsim $(BUILD)/unit_tests $(BUILD)/xmlcheck
+leakcheck:
 	@command -v valgrind >/dev/null || { echo "leakcheck needs valgrind (Debian package valgrind)"; exit 1; }
-	$(VALGRIND) $(BUILD)/unit_tests >/dev/null
-	FCSIM_WRAP="$(VALGRIND)" sh tests/run_cases.sh $(BUILD)/fcsim
+	$(MAKE) BUILD=build-leak LINK=dynamic build-leak/fcsim build-leak/unit_tests \
+	        build-leak/xmlcheck
+	$(VALGRIND) build-leak/unit_tests >/dev/null
+	FCSIM_WRAP="$(VALGRIND)" sh tests/run_cases.sh build-leak/fcsim
 
 # Benchmarks with release flags (docs/performance.md); BENCH_ARGS=--quick
 # skips the 3.6M and 36M-row cycles.  No timing is ever asserted.

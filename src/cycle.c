@@ -184,16 +184,19 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
     } else if (c >= 0) {
         if (!num_scan_fast(p, end, &v[c], &p))
             return 0;
-    } else { /* a comment column */
-        const char *comma = memchr(p, ',', (size_t)(end - p));
-        p = comma ? comma : end;
+    } else { /* a comment column: up to the comma, unless quoted */
+        while (p < end && *p != ',' && *p != '"')
+            p++;
+        if (p < end && *p == '"')
+            return 0;
     }
     (void)r;
     *pp = p;
     return 1;
 }
 
-/* The common row: no quotes, short plain numbers, every value valid.
+/* The common row: no quotes, short plain numbers, every value valid (a
+ * quote stops a number or a gear, so such a line takes the general path).
  * Reads it straight from the line into *row; 1, or 0 when the general
  * path must parse the line (and report its errors). */
 static int fast_row(cycle_reader *r, const char *s, size_t len,
@@ -204,8 +207,6 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
     char gear = 0;
     long lift_col = 0;
     size_t f;
-    if (memchr(s, '"', len))
-        return 0;
     v[CC_GRADE] = v[CC_LIFT] = v[CC_STEER] = v[CC_HYD] = 0;
     for (f = 0; f < r->width; f++) {
         int c = r->fieldcol[f];

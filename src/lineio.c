@@ -20,6 +20,13 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
     io->fd = -1;
     io->mem = data ? data : "";
     io->mem_len = data ? len : 0;
+    io->size = (long long)io->mem_len;
+    io->nul = LINEIO_NO_NUL;
+    if (io->mem_len > 0) {
+        const char *z = memchr(io->mem, '\0', io->mem_len);
+        if (z)
+            io->nul = (size_t)(z - io->mem);
+    }
 }
 
 static const fcsim_memfile *memfs_find(const fcsim_memfs *fs, const char *path)
@@ -53,7 +60,9 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
         return err_set(err, FCSIM_EIO, path, 0, 0,
                        "cannot open %s file: %s; check the path", what,
                        strerror(errno));
-    if (fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    if (fstat(fd, &st) != 0)
+        st.st_mode = 0; /* unknown: neither a folder nor a regular file */
+    if (S_ISDIR(st.st_mode)) {
         close(fd);
         return err_set(err, FCSIM_EIO, path, 0, 0,
                        "is a folder, not a %s file; name the CSV/INI file "
@@ -68,6 +77,8 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
     io->name = path;
     io->fd = fd;
     io->cap = LINEIO_CAP;
+    io->size = S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
+    io->nul = LINEIO_NO_NUL;
     return FCSIM_OK;
 }
 
@@ -87,6 +98,8 @@ static int refill(lineio *io, fcsim_error *err)
     if (io->pos > 0) {
         memmove(io->buf, io->buf + io->pos, io->end - io->pos);
         io->end -= io->pos;
+        if (io->nul != LINEIO_NO_NUL)
+            io->nul -= io->pos;
         io->pos = 0;
     }
     do
@@ -99,6 +112,11 @@ static int refill(lineio *io, fcsim_error *err)
     }
     if (n == 0)
         io->at_eof = 1;
+    if (n > 0 && io->nul == LINEIO_NO_NUL) { /* once per block, not per line */
+        const char *z = memchr(io->buf + io->end, '\0', (size_t)n);
+        if (z)
+            io->nul = (size_t)(z - io->buf);
+    }
     io->end += (size_t)n;
     return 0;
 }
@@ -177,8 +195,9 @@ int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err)
                 FCSIM_MAX_LINE);
         return -1;
     }
-    nul = memchr(*line, '\0', *len);
-    if (nul) {
+    nul = io->nul == LINEIO_NO_NUL ? NULL
+                                   : (io->fd < 0 ? io->mem : io->buf) + io->nul;
+    if (nul && nul >= *line && nul < *line + *len) {
         err_set(err, FCSIM_EINPUT, io->name, io->lineno,
                 (long)(nul - *line) + 1,
                 "NUL byte in a text file; the file is binary or corrupt, "

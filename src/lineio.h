@@ -11,6 +11,8 @@
 
 #include "fcsim.h"
 
+#define LINEIO_NO_NUL ((size_t)-1)
+
 typedef struct lineio {
     const char *name;   /* for messages; not owned */
     int fd;             /* -1 when reading from memory */
@@ -19,6 +21,9 @@ typedef struct lineio {
     char *buf;          /* file source: read buffer */
     size_t cap, pos, end;
     int at_eof;
+    long long size;     /* bytes in the source; -1 when not known (a pipe) */
+    size_t nul;         /* offset of the first NUL byte in mem or buf,
+                           LINEIO_NO_NUL if none (searched per block) */
     long lineno;        /* number of the line last returned */
 } lineio;
 

@@ -11,7 +11,7 @@
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 
 /* Exact powers of ten (10^22 is the largest exactly representable). */
-static const double pow10_exact[23] = {
+const double num_pow10_exact[23] = {
     1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
@@ -61,39 +61,6 @@ static int is_decimal(const char *s, size_t len)
             return 0;
     }
     return i == len;
-}
-
-/* Clinger's fast path: when the digits fit in 2^53 and the decimal
- * exponent in [-22, 0], m / 10^e is one correctly rounded operation on
- * exact operands -- the same double as strtod. */
-int num_scan_fast(const char *s, const char *end, double *out,
-                  const char **stop)
-{
-    const char *p = s, *start;
-    unsigned long long m = 0;
-    size_t digits;
-    int neg = 0, exp10 = 0;
-    if (p < end && (*p == '+' || *p == '-'))
-        neg = *p++ == '-';
-    for (start = p; p < end && is_digit(*p); p++)
-        m = m * 10 + (unsigned)(*p - '0');
-    digits = (size_t)(p - start);
-    if (p < end && *p == '.') {
-        const char *f = ++p;
-        for (; p < end && is_digit(*p); p++)
-            m = m * 10 + (unsigned)(*p - '0');
-        digits += (size_t)(p - f);
-        exp10 = -(int)(p - f);
-    }
-    *stop = p;
-    /* exponents and long digit strings: the general path */
-    if (digits == 0 || digits > 19 || m > (1ULL << 53) || exp10 < -22 ||
-        (p < end && (*p == 'e' || *p == 'E')))
-        return 0;
-    *out = exp10 < 0 ? (double)m / pow10_exact[-exp10] : (double)m;
-    if (neg)
-        *out = -*out;
-    return 1;
 }
 
 num_result num_parse(const char *s, size_t len, double *out)

@@ -18,6 +18,7 @@
 #include "err.h"
 #include "hydraulics.h"
 #include "roadload.h"
+#include "rowpipe.h"
 #include "table.h"
 #include "vehicle.h"
 #include "util.h"
@@ -527,6 +528,21 @@ static int next_file(void *ctx, cycle_row *row, fcsim_error *err)
     return cycle_reader_next(ctx, row, err);
 }
 
+/* Below this size a reader thread does not pay on a machine like the
+ * benchmark's, whose scheduler keeps a new thread on its parent's CPU for
+ * the first milliseconds: measured (docs/performance.md), a 1.2 MB cycle
+ * ran slower with it, a 12 MB one 10 % faster, a 123 MB one 37 %. */
+#ifndef PIPE_MIN_BYTES
+#define PIPE_MIN_BYTES (8L << 20)
+#endif
+
+/* Non-zero when the file is worth reading on a second thread: a large
+ * file, or a stream of unknown length. */
+static int worth_a_thread(const cycle_reader *rd)
+{
+    return rd->csv.io.size < 0 || rd->csv.io.size >= PIPE_MIN_BYTES;
+}
+
 fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
                        fcsim_step_fn on_step, void *user,
                        fcsim_summary *summary, fcsim_error *err)
@@ -568,8 +584,15 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
         return st;
     st = cycle_reader_open(&rd, path, err);
     if (st == FCSIM_OK) {
-        st = run_rows(&m, next_file, &rd, path, rd.col[CC_HYD] >= 0, on_step,
-                      user, summary, err);
+        int has_hyd = rd.col[CC_HYD] >= 0;
+        rowpipe *pipe = worth_a_thread(&rd) ? rowpipe_start(&rd) : NULL;
+        if (pipe)
+            st = run_rows(&m, rowpipe_next, pipe, path, has_hyd, on_step,
+                          user, summary, err);
+        else
+            st = run_rows(&m, next_file, &rd, path, has_hyd, on_step, user,
+                          summary, err);
+        rowpipe_stop(pipe);
         cycle_reader_close(&rd);
     }
     model_free(&m);

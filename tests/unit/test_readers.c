@@ -1,10 +1,13 @@
 /* test_readers.c -- line, CSV and INI readers. */
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "csv.h"
 #include "ini.h"
+#include "rowpipe.h"
 
 static int open_csv(csv_reader *r, const char *text, fcsim_error *err)
 {
@@ -170,4 +173,95 @@ TEST(ini_syntax_errors)
     CHECK(ini_parse_string("[a]\nk = \"open\n", "v.ini", record, &s, &err) <
           0);
     CHECK_HAS(err.text, "v.ini:2:5: unterminated quoted value");
+}
+
+/* ------------------------------------------------------------------ */
+/* The reader thread gives what the reader gives                        */
+/* ------------------------------------------------------------------ */
+
+#define PIPE_TEST_ROWS 5000 /* several turns of the pipe's ring */
+
+/* A cycle text of `rows` rows; row `bad` (1-based, 0: none) has a speed
+ * that is not a number.  malloc'd. */
+static char *pipe_cycle(int rows, int bad)
+{
+    size_t cap = 64 + (size_t)rows * 48, len = 0;
+    char *s = malloc(cap);
+    int i;
+    if (!s)
+        return NULL;
+    len += (size_t)snprintf(s, cap, "time_s,speed_kmh,gear,lift_mps\n");
+    for (i = 1; i <= rows; i++)
+        len += (size_t)snprintf(s + len, cap - len, "%d.25, %s,%c,%.3f\n", i,
+                                i == bad ? "4,5" : (i % 7 ? "12.5" : "0"),
+                                "FRN"[i % 3], (i % 11) * 0.01);
+    return s;
+}
+
+static int same_row(const cycle_row *a, const cycle_row *b)
+{
+    return a->t == b->t && a->v == b->v && a->cos_a == b->cos_a &&
+           a->sin_a == b->sin_a && a->lift == b->lift &&
+           a->steer == b->steer && isnan(a->hyd_kw) == isnan(b->hyd_kw) &&
+           a->line == b->line && a->lift_col == b->lift_col &&
+           a->gear == b->gear;
+}
+
+/* Rows through the pipe equal the reader's, then the same end or error;
+ * `stop_at` > 0 stops the pipe early after that many rows.  The number of
+ * rows read, negated when the reading ended in an error. */
+static int pipe_matches_reader(const char *text, int stop_at)
+{
+    cycle_reader direct, piped;
+    fcsim_error e1, e2;
+    cycle_row a, b;
+    rowpipe *p;
+    int g1, g2, n = 0, same = 1;
+    CHECK(cycle_reader_open_buffer(&direct, text, strlen(text), "c.csv",
+                                   &e1) == FCSIM_OK);
+    CHECK(cycle_reader_open_buffer(&piped, text, strlen(text), "c.csv",
+                                   &e2) == FCSIM_OK);
+    p = rowpipe_start(&piped);
+    CHECK(p != NULL);
+    if (!p) {
+        cycle_reader_close(&direct);
+        cycle_reader_close(&piped);
+        return 0;
+    }
+    do {
+        g1 = cycle_reader_next(&direct, &a, &e1);
+        g2 = rowpipe_next(p, &b, &e2);
+        if (g1 != g2 || (g1 > 0 && !same_row(&a, &b)))
+            same = 0;
+        n += g1 > 0;
+    } while (g1 > 0 && g2 > 0 && same && n != stop_at);
+    CHECK(same);
+    if (stop_at > 0) {
+        CHECK(n == stop_at);
+    } else if (g1 < 0 && g2 < 0) {
+        CHECK_STR(e2.text, e1.text);
+        CHECK(rowpipe_next(p, &b, &e2) == -1); /* asked again: the same */
+    }
+    rowpipe_stop(p);
+    cycle_reader_close(&direct);
+    cycle_reader_close(&piped);
+    return g1 < 0 ? -n : n;
+}
+
+TEST(rowpipe_equals_the_reader)
+{
+    char *full = pipe_cycle(PIPE_TEST_ROWS, 0);
+    char *bad = pipe_cycle(PIPE_TEST_ROWS, 3333);
+    char *one = pipe_cycle(1, 0);
+    CHECK(full && bad && one);
+    if (full && bad && one) {
+        CHECK(pipe_matches_reader(full, 0) == PIPE_TEST_ROWS); /* the end */
+        CHECK(pipe_matches_reader(bad, 0) == -3332); /* then the error */
+        CHECK(pipe_matches_reader(one, 0) == 1);     /* less than a block */
+        CHECK(pipe_matches_reader(full, 10) == 10);  /* stopped, ring full */
+        CHECK(pipe_matches_reader("time_s,speed_kmh\n", 0) == 0);
+    }
+    free(full);
+    free(bad);
+    free(one);
 }
