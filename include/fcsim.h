@@ -440,7 +440,9 @@ size_t fcsim_format_summary(char *buf, size_t size,
                             int header);
 
 /* Per-step CSV: the header line, and one row with fixed decimals per
- * column (both end with '\n').  Same return convention. */
+ * column (both end with '\n').  Same return convention.  A buffer of
+ * FCSIM_STEP_ROW_MAX bytes always holds a row and its NUL. */
+#define FCSIM_STEP_ROW_MAX 1024
 size_t fcsim_format_step_header(char *buf, size_t size);
 size_t fcsim_format_step(char *buf, size_t size, const fcsim_step *step);
 

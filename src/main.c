@@ -1,4 +1,7 @@
 /* main.c -- the fcsim command: the only code that talks to the user. */
+#ifdef __linux__
+#define _GNU_SOURCE /* renameat2 (see replace_file) */
+#endif
 #include <errno.h>
 #include <fcntl.h>
 #include <getopt.h>
@@ -246,10 +249,14 @@ static int parse_options(int argc, char **argv, options *o, int *done)
 /* Output files: written under a temporary name, renamed on success     */
 /* ------------------------------------------------------------------ */
 
+#define OUT_BLOCK ((size_t)1 << 16) /* bytes gathered before a write */
+
 typedef struct outfile {
     const char *target;  /* user's path, or NULL for stdout */
     char *tmp;           /* temporary path (NULL: writing in place) */
-    FILE *f;
+    FILE *f;             /* unbuffered: blk is the buffer */
+    char *blk;           /* OUT_BLOCK bytes; rows are formatted into it */
+    size_t used;
     int failed;          /* a write failed */
     int saved_errno;
     const char *what;    /* for messages: "the per-step CSV", "the SVG" */
@@ -295,6 +302,8 @@ static int check_not_input(const char *target, const char *cycle,
     return check_not_input_as(target, cycle, "cycle file", v,
                               "the per-step CSV", "--steps");
 }
+
+static void out_discard(outfile *o);
 
 /* Open the output (`what`, named by option `opt`); 0 or -1 (printed). */
 static int out_open_as(outfile *o, const char *target, const char *what,
@@ -343,7 +352,14 @@ static int out_open_as(outfile *o, const char *target, const char *what,
         }
         return -1;
     }
-    setvbuf(o->f, NULL, _IOFBF, 1 << 20);
+    o->blk = malloc(OUT_BLOCK);
+    if (!o->blk) {
+        fprintf(stderr, "%s: cannot write %s: %s\n",
+                o->target ? o->target : "stdout", o->what, strerror(ENOMEM));
+        out_discard(o);
+        return -1;
+    }
+    setvbuf(o->f, NULL, _IONBF, 0);
     return 0;
 }
 
@@ -352,17 +368,49 @@ static int out_open(outfile *o, const char *target)
     return out_open_as(o, target, "the per-step CSV", "--steps");
 }
 
-static void out_write(outfile *o, const char *s, size_t n)
+/* Write the gathered block. */
+static void out_flush_block(outfile *o)
 {
-    if (!o->failed && fwrite(s, 1, n, o->f) != n) {
+    if (!o->failed && o->used > 0 && fwrite(o->blk, 1, o->used, o->f) != o->used) {
         o->failed = 1;
         o->saved_errno = errno;
     }
+    o->used = 0;
+}
+
+/* Room for n <= OUT_BLOCK bytes at the end of the block (written out
+ * first when fuller) of an output from out_open_as; fill it, then
+ * out_advance. */
+static char *out_reserve(outfile *o, size_t n)
+{
+    if (o->used + n > OUT_BLOCK)
+        out_flush_block(o);
+    return o->blk + o->used;
+}
+
+static void out_advance(outfile *o, size_t n)
+{
+    o->used += n;
+}
+
+static void out_write(outfile *o, const char *s, size_t n)
+{
+    if (!o->blk || n > OUT_BLOCK / 2) { /* stdout as is, or large */
+        out_flush_block(o);
+        if (!o->failed && fwrite(s, 1, n, o->f) != n) {
+            o->failed = 1;
+            o->saved_errno = errno;
+        }
+        return;
+    }
+    memcpy(out_reserve(o, n), s, n);
+    out_advance(o, n);
 }
 
 /* Drop a failed output. */
 static void out_discard(outfile *o)
 {
+    free(o->blk);
     if (o->f)
         fclose(o->f);
     if (o->tmp)
@@ -397,6 +445,9 @@ static int out_fail(outfile *o)
  * stdout now); the temporary file stays.  0, or -1 (reported, discarded). */
 static int out_finish(outfile *o)
 {
+    out_flush_block(o);
+    free(o->blk);
+    o->blk = NULL;
     if (!o->failed && fflush(o->f) != 0) {
         o->failed = 1;
         o->saved_errno = errno;
@@ -413,10 +464,28 @@ static int out_finish(outfile *o)
     return o->failed ? out_fail(o) : 0;
 }
 
+/* Give the finished file `tmp` the name `target`, atomically; 0 or -1
+ * (errno set).  Where the target exists, the two are exchanged and the
+ * old file is then removed: on ext4, a rename over an existing file
+ * makes the kernel allocate and start writing the new file's blocks
+ * there and then (its "replace via rename" safeguard), which was 1.5 ms
+ * of a 2 MB per-step CSV; an exchange does not (docs/performance.md).
+ * Elsewhere, or where the file system cannot exchange, a rename. */
+static int replace_file(const char *tmp, const char *target)
+{
+#ifdef RENAME_EXCHANGE
+    if (renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
+        unlink(tmp); /* now the old file */
+        return 0;
+    }
+#endif
+    return rename(tmp, target);
+}
+
 /* Second half: give the finished file its name.  0, or -1 (reported). */
 static int out_publish(outfile *o)
 {
-    if (o->tmp && rename(o->tmp, o->target) != 0) {
+    if (o->tmp && replace_file(o->tmp, o->target) != 0) {
         o->failed = 1;
         o->saved_errno = errno;
         return out_fail(o);
@@ -435,9 +504,9 @@ static int out_commit(outfile *o)
 static int on_step(void *user, const fcsim_step *s)
 {
     outfile *o = user;
-    char line[1024];
-    size_t n = fcsim_format_step(line, sizeof line, s);
-    out_write(o, line, n < sizeof line ? n : sizeof line - 1);
+    size_t n = fcsim_format_step(out_reserve(o, FCSIM_STEP_ROW_MAX),
+                                 FCSIM_STEP_ROW_MAX, s);
+    out_advance(o, n < FCSIM_STEP_ROW_MAX ? n : FCSIM_STEP_ROW_MAX - 1);
     return o->failed;
 }
 

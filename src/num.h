@@ -2,6 +2,7 @@
 #ifndef FCSIM_NUM_H
 #define FCSIM_NUM_H
 
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -78,72 +79,124 @@ size_t num_fixed(char *buf, double x, int decimals);
 /* num_fixed through snprintf: the reference, and the slow path. */
 size_t num_fixed_printf(char *buf, double x, int decimals);
 
+/* Inlined even where the compiler would not: the per-step formatter
+ * relies on each call being specialised for its constant decimals. */
+#if defined(__GNUC__)
+#define NUM_INLINE static inline __attribute__((always_inline))
+#else
+#define NUM_INLINE static inline
+#endif
+
+static const char num_pairs[] =
+    "00010203040506070809101112131415161718192021222324"
+    "25262728293031323334353637383940414243444546474849"
+    "50515253545556575859606162636465666768697071727374"
+    "75767778798081828384858687888990919293949596979899";
+
+#if defined(__GNUC__) && defined(__BYTE_ORDER__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#define NUM_SWAR 1
+/* v < 10^8 as 8 ASCII digits (leading zeros) in a little-endian word:
+ * four pairs from the table, assembled in a register (building them in
+ * memory and reading the word back would stall store forwarding). */
+NUM_INLINE unsigned long long num_digits8(unsigned v)
+{
+    unsigned hi = v / 10000, lo = v - hi * 10000;
+    unsigned h1 = hi / 100, l1 = lo / 100;
+    unsigned short a, b, c, e;
+    memcpy(&a, num_pairs + 2 * h1, 2);
+    memcpy(&b, num_pairs + 2 * (hi - h1 * 100), 2);
+    memcpy(&c, num_pairs + 2 * l1, 2);
+    memcpy(&e, num_pairs + 2 * (lo - l1 * 100), 2);
+    return a | (unsigned long long)b << 16 | (unsigned long long)c << 32 |
+           (unsigned long long)e << 48;
+}
+#endif
+
+/* u (< 10^13) in decimal at q, backwards from its last digit, two digits
+ * at a time; the number of digits.  The path for long values. */
+NUM_INLINE size_t num_put_long(char *q, unsigned long long u)
+{
+    char tmp[24], *t = tmp + sizeof tmp;
+    size_t n;
+    while (u >= 100) {
+        t -= 2;
+        memcpy(t, num_pairs + 2 * (u % 100), 2);
+        u /= 100;
+    }
+    if (u >= 10) {
+        t -= 2;
+        memcpy(t, num_pairs + 2 * u, 2);
+    } else {
+        *--t = (char)('0' + u);
+    }
+    n = (size_t)(tmp + sizeof tmp - t);
+    memcpy(q, t, n);
+    return n;
+}
+
 /* num_fixed's fast path, inline so that a call with constant `decimals`
  * is specialised by the compiler (the per-step CSV's hot loop).  Exact:
  * when |x|*10^d < 8e12 the product's error is below 2^-10, so the
  * rounding of x*10^d is certain unless its fraction is within 2^-9 of a
- * half; those cases, d > 9 and non-finite x go to num_fixed_printf. */
-static inline size_t num_fixed_inline(char *buf, double x, int d)
+ * half; those cases, d > 9 and non-finite x go to num_fixed_printf.
+ * A rounded value below 10^8 (every value of the reference run) is made
+ * into 8 digits in a register, its leading zeros skipped (one is kept
+ * before the point); the stores are 8 bytes wide, so up to 8 bytes past
+ * the returned length are scribbled on (within NUM_FIXED_MAX). */
+NUM_INLINE size_t num_fixed_inline(char *buf, double x, int d)
 {
     static const double p10d[10] = {1e0, 1e1, 1e2, 1e3, 1e4,
                                     1e5, 1e6, 1e7, 1e8, 1e9};
     static const unsigned long long p10[10] = {
         1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
         1000000000};
-    static const char pairs[] =
-        "00010203040506070809101112131415161718192021222324"
-        "25262728293031323334353637383940414243444546474849"
-        "50515253545556575859606162636465666768697071727374"
-        "75767778798081828384858687888990919293949596979899";
-    double a = x < 0 ? -x : x, scaled, frac;
-    unsigned long long r, ip;
-    unsigned fp;
-    size_t len;
-    int k, neg;
+    double a = fabs(x), scaled, frac;
+    unsigned long long r;
+    long long whole;
+    char *q = buf;
     if (d < 0 || d > 9 || !(a < 8e12 / p10d[d])) /* also catches NaN */
         return num_fixed_printf(buf, x, d);
     scaled = a * p10d[d];
-    r = (unsigned long long)scaled; /* floor: scaled >= 0 */
-    frac = scaled - (double)r;
-    if (frac > 0.5 - 1.0 / 512 && frac < 0.5 + 1.0 / 512)
+    whole = (long long)scaled; /* floor: 0 <= scaled < 8e12 */
+    frac = scaled - (double)whole;
+    if (fabs(frac - 0.5) < 1.0 / 512)
         return num_fixed_printf(buf, x, d);
-    r += frac > 0.5;
-    neg = x < 0 && r > 0;
-    ip = r / p10[d];
-    fp = (unsigned)(r - ip * p10[d]);
-    {   /* written backwards into a scratch buffer, then copied whole */
-        char tmp[32], *q = tmp + 32;
-        for (k = d; k >= 2; k -= 2) {
-            unsigned v = fp % 100;
-            fp /= 100;
-            q -= 2;
-            q[0] = pairs[2 * v];
-            q[1] = pairs[2 * v + 1];
+    r = (unsigned long long)whole + (frac > 0.5);
+    if (x < 0 && r > 0) /* never "-0.000" */
+        *q++ = '-';
+#ifdef NUM_SWAR
+    if (d < 8 && r < 100000000) {
+        unsigned long long w = num_digits8((unsigned)r), part;
+        unsigned keep = 7 - (unsigned)d; /* index of the last integer digit */
+        /* skip leading '0's, but not past `keep` */
+        unsigned lead = (unsigned)__builtin_ctzll(
+                            (w ^ 0x3030303030303030ULL) | 0x80ULL << (8 * keep)) >>
+                        3;
+        part = w >> (8 * lead);
+        memcpy(q, &part, 8);
+        q += 8 - (unsigned)d - lead;
+        if (d > 0) {
+            *q = '.';
+            part = w >> (8 * (8 - (unsigned)d));
+            memcpy(q + 1, &part, 8);
+            q += 1 + d;
         }
-        if (k == 1)
-            *--q = (char)('0' + fp);
-        if (d > 0)
-            *--q = '.';
-        while (ip >= 100) {
-            unsigned v = (unsigned)(ip % 100);
-            ip /= 100;
-            q -= 2;
-            q[0] = pairs[2 * v];
-            q[1] = pairs[2 * v + 1];
-        }
-        if (ip >= 10) {
-            q -= 2;
-            q[0] = pairs[2 * ip];
-            q[1] = pairs[2 * ip + 1];
-        } else {
-            *--q = (char)('0' + ip);
-        }
-        if (neg)
-            *--q = '-';
-        len = (size_t)(tmp + 32 - q);
-        memcpy(buf, q, len);
+        return (size_t)(q - buf);
     }
-    return len;
+#endif
+    q += num_put_long(q, r / p10[d]);
+    if (d > 0) {
+        unsigned long long f = r % p10[d];
+        int k;
+        *q++ = '.';
+        for (k = d - 1; k >= 0; k--) {
+            q[k] = (char)('0' + f % 10);
+            f /= 10;
+        }
+        q += d;
+    }
+    return (size_t)(q - buf);
 }
 
 #endif

@@ -293,7 +293,11 @@ static char *put_flags(char *p, unsigned flags)
     return p;
 }
 
+/* The longest row: 17 values and a comma each, gear, mode, flags; the
+ * formatter scribbles up to 8 bytes past a value (num_fixed_inline). */
 #define STEP_ROW_MAX (17 * (NUM_FIXED_MAX + 1) + 64)
+_Static_assert(STEP_ROW_MAX < FCSIM_STEP_ROW_MAX,
+               "FCSIM_STEP_ROW_MAX holds every row and its NUL");
 
 /* One value with constant decimals, then a comma (a macro, so that each
  * call site gets the formatter specialised for its decimals). */

@@ -131,6 +131,12 @@ enum {
     E_N
 };
 
+/* Steps are handed to the caller in batches of this many, so that the
+ * intervals are simulated back to back: a callback after each interval
+ * (formatting a CSV row, say) would leave no room to overlap one
+ * interval's latency-bound arithmetic with the next one's. */
+#define RUN_BATCH 64
+
 typedef struct run {
     const model *m;
     const char *source;     /* cycle name for messages */
@@ -144,6 +150,9 @@ typedef struct run {
     double t0;
     fcsim_step_fn on_step;
     void *user;
+    size_t npend;                 /* steps not yet handed to on_step */
+    fcsim_step pend[RUN_BATCH];
+    long pend_line[RUN_BATCH];    /* their cycle lines */
 } run;
 
 typedef struct interval {
@@ -375,38 +384,52 @@ static void step_account(run *r, const cycle_row *b, const interval *iv)
     }
 }
 
-/* Hand the interval to the caller; 0, or -1 when it asked to stop. */
-static int step_report(const run *r, const cycle_row *b, const interval *iv,
+/* Hand the pending steps to the caller, in order; 0, or -1 when it
+ * asked to stop (err filled, naming the step's line). */
+static int flush_steps(run *r, fcsim_error *err)
+{
+    size_t i;
+    for (i = 0; i < r->npend; i++)
+        if (r->on_step(r->user, &r->pend[i]) != 0) {
+            r->npend = 0;
+            err_set(err, FCSIM_ESTOPPED, r->source, r->pend_line[i], 0,
+                    "the run was stopped by its step callback");
+            return -1;
+        }
+    r->npend = 0;
+    return 0;
+}
+
+/* Queue the interval for the caller; 0, or -1 when it asked to stop. */
+static int step_report(run *r, const cycle_row *b, const interval *iv,
                        fcsim_error *err)
 {
-    fcsim_step s;
+    fcsim_step *s;
     if (!r->on_step)
         return 0;
-    s.time_s = b->t;
-    s.speed_kmh = iv->v * 3.6;
-    s.accel_mps2 = iv->a;
-    s.distance_m = r->dist;
-    s.gear = iv->gear;
-    s.mode = iv->mode;
-    s.wheel_force_n = iv->rl.force;
-    s.wheel_kw = iv->rl.force * iv->v / 1000;
-    s.turbine_rpm = iv->n_t;
-    s.turbine_torque_nm = iv->t_turb;
-    s.speed_ratio = iv->nu;
-    s.engine_rpm = iv->n_e;
-    s.pump_torque_nm = iv->t_pump;
-    s.hydraulic_kw = iv->hyd_kw;
-    s.aux_kw = iv->aux_kw;
-    s.engine_torque_nm = iv->t_e;
-    s.engine_kw = iv->t_e * iv->w_e / 1000;
-    s.fuel_g_per_h = iv->fuel_rate;
-    s.fuel_g = r->fuel_g;
-    s.flags = iv->flags;
-    if (r->on_step(r->user, &s) == 0)
-        return 0;
-    err_set(err, FCSIM_ESTOPPED, r->source, b->line, 0,
-            "the run was stopped by its step callback");
-    return -1;
+    s = &r->pend[r->npend];
+    r->pend_line[r->npend++] = b->line;
+    s->time_s = b->t;
+    s->speed_kmh = iv->v * 3.6;
+    s->accel_mps2 = iv->a;
+    s->distance_m = r->dist;
+    s->gear = iv->gear;
+    s->mode = iv->mode;
+    s->wheel_force_n = iv->rl.force;
+    s->wheel_kw = iv->rl.force * iv->v / 1000;
+    s->turbine_rpm = iv->n_t;
+    s->turbine_torque_nm = iv->t_turb;
+    s->speed_ratio = iv->nu;
+    s->engine_rpm = iv->n_e;
+    s->pump_torque_nm = iv->t_pump;
+    s->hydraulic_kw = iv->hyd_kw;
+    s->aux_kw = iv->aux_kw;
+    s->engine_torque_nm = iv->t_e;
+    s->engine_kw = iv->t_e * iv->w_e / 1000;
+    s->fuel_g_per_h = iv->fuel_rate;
+    s->fuel_g = r->fuel_g;
+    s->flags = iv->flags;
+    return r->npend == RUN_BATCH ? flush_steps(r, err) : 0;
 }
 
 /* One interval from row a to row b; 0 or -1. */
@@ -499,6 +522,10 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
             a = b;
         }
     }
+    /* the steps before the end, or before an error, reach the caller
+     * first, as they would one at a time */
+    if (r.npend > 0 && flush_steps(&r, err) < 0)
+        got = -1;
     if (got == 0 && r.intervals == 0)
         err_set(err, FCSIM_EINPUT, source, 0, 0,
                 "the cycle has fewer than two data rows; it needs at least "
