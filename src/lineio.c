@@ -11,6 +11,10 @@
 #include "err.h"
 
 #define LINEIO_CAP (4 * (size_t)FCSIM_MAX_LINE)
+/* Bytes asked of each read: the buffer holds the longest line, but reads
+ * this size keep the part of it in use small (each new page of it is a
+ * page fault, some 1.2 us on the benchmark machine). */
+#define LINEIO_READ ((size_t)1 << 16)
 
 void lineio_open_buffer(lineio *io, const char *data, size_t len,
                         const char *name)
@@ -103,7 +107,9 @@ static int refill(lineio *io, fcsim_error *err)
         io->pos = 0;
     }
     do
-        n = read(io->fd, io->buf + io->end, io->cap - io->end);
+        n = read(io->fd, io->buf + io->end,
+                 io->cap - io->end < LINEIO_READ ? io->cap - io->end
+                                                 : LINEIO_READ);
     while (n < 0 && errno == EINTR);
     if (n < 0) {
         err_set(err, FCSIM_EIO, io->name, io->lineno + 1, 0,

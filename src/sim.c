@@ -143,6 +143,7 @@ typedef struct run {
     int has_hyd;            /* the cycle has a hyd_kw column */
     size_t c_tc, c_held, c_fl, c_fx, c_fy; /* lookup caches */
     double n_prev;          /* engine speed of the last interval, rpm */
+    double last_dt, last_inv_dt; /* the last time step and 1 / it */
     double dist, fuel_g;
     double e[E_N];
     unsigned long intervals, n_over, n_speed, n_neutral, n_lift, n_bad;
@@ -177,11 +178,17 @@ typedef struct interval {
 /* ------------------------------------------------------------------ */
 
 /* Interval timing, mean speed, acceleration and gear. */
-static void step_motion(const cycle_row *a, const cycle_row *b,
+static void step_motion(run *r, const cycle_row *a, const cycle_row *b,
                         interval *iv)
 {
     iv->dt = b->t - a->t;
-    iv->inv_dt = 1 / iv->dt;
+    /* a cycle's step rarely changes: the last reciprocal, when it is the
+     * same step (exactly the same value, one division fewer) */
+    if (iv->dt != r->last_dt) {
+        r->last_dt = iv->dt;
+        r->last_inv_dt = 1 / iv->dt;
+    }
+    iv->inv_dt = r->last_inv_dt;
     iv->v = 0.5 * (a->v + b->v);
     iv->a = (b->v - a->v) * iv->inv_dt;
     iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
@@ -286,7 +293,9 @@ static void step_converter(run *r, interval *iv)
         tc_point pt;
         /* a table scaled by f carries T at the point where the unscaled
          * one carries T/f; the pump torque T_t/mu is the same */
-        tc_solve(m->tc, iv->n_t, iv->t_req / m->tc_factor, &r->c_tc, &pt);
+        tc_solve(m->tc, iv->n_t,
+                 m->tc_factor == 1 ? iv->t_req : iv->t_req / m->tc_factor,
+                 &r->c_tc, &pt);
         pt.t_pump *= m->tc_factor;
         if (pt.n_pump >= iv->floor) {
             iv->mode = FCSIM_MODE_DRIVE;
@@ -437,7 +446,7 @@ static int run_interval(run *r, const cycle_row *a, const cycle_row *b,
                         fcsim_error *err)
 {
     interval iv;
-    step_motion(a, b, &iv);
+    step_motion(r, a, b, &iv);
     step_roadload(r->m, a, b, &iv);
     if (step_speed_floor(r, b, &iv, err) < 0)
         return -1;
@@ -501,7 +510,9 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
                              fcsim_summary *summary, fcsim_error *err)
 {
     run r;
-    cycle_row a, b;
+    cycle_row row[RUN_BATCH + 1]; /* the last row of the previous batch,
+                                     then this batch's */
+    size_t n = 0, i;
     int got;
     memset(&r, 0, sizeof r);
     r.m = m;
@@ -511,16 +522,23 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
     r.user = user;
     r.first_bad = NAN;
     r.n_prev = m->idle_rpm;
-    got = next(ctx, &a, err);
-    if (got > 0) {
-        r.t0 = a.t;
-        while ((got = next(ctx, &b, err)) > 0) {
-            if (run_interval(&r, &a, &b, err) < 0) {
+    got = next(ctx, &row[0], err);
+    if (got > 0)
+        r.t0 = row[0].t;
+    /* rows are read a batch at a time, then simulated back to back; an
+     * error while reading comes after the intervals before it, as it
+     * would one row at a time */
+    while (got > 0) {
+        for (n = 0; n < RUN_BATCH && (got = next(ctx, &row[n + 1], err)) > 0;)
+            n++;
+        for (i = 0; i < n; i++)
+            if (run_interval(&r, &row[i], &row[i + 1], err) < 0) {
                 got = -1;
                 break;
             }
-            a = b;
-        }
+        if (got < 0 && i < n) /* the interval's error, not the reader's */
+            break;
+        row[0] = row[n];
     }
     /* the steps before the end, or before an error, reach the caller
      * first, as they would one at a time */
@@ -531,7 +549,7 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
                 "the cycle has fewer than two data rows; it needs at least "
                 "one interval");
     if (got == 0 && r.intervals > 0)
-        summarize(&r, a.t, summary);
+        summarize(&r, row[0].t, summary);
     return got == 0 && r.intervals > 0 ? FCSIM_OK : err->status;
 }
 

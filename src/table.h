@@ -14,8 +14,37 @@
  * above x[n-1].  n >= 2.  Plain binary search. */
 size_t table_bsearch(const double *x, size_t n, double v);
 
-/* The same, starting from *cache (updated; any value is accepted). */
-size_t table_find(const double *x, size_t n, double v, size_t *cache);
+/* The same, starting from *cache (updated; any value is accepted): the
+ * cached interval or a neighbour in O(1), else the binary search.  This
+ * and the evaluations below are inline: they run several times per
+ * interval of every run. */
+static inline size_t table_find(const double *x, size_t n, double v,
+                                size_t *cache)
+{
+    size_t i = *cache;
+    if (i > n - 2)
+        i = n - 2;
+    if (v >= x[i]) {
+        if (i == n - 2 || v < x[i + 1])
+            return *cache = i;
+        if (i + 1 == n - 2 || v < x[i + 2])
+            return *cache = i + 1;
+    } else if (i > 0 && v >= x[i - 1]) {
+        return *cache = i - 1;
+    } else if (i == 0) {
+        return *cache = 0;
+    }
+    return *cache = table_bsearch(x, n, v);
+}
+
+/* Interpolation weight of v in interval i of x, clamped to [0, 1]; inv
+ * holds the inverse widths, or is NULL. */
+static inline double table_weight(double v, const double *x,
+                                  const double *inv, size_t i)
+{
+    double t = inv ? (v - x[i]) * inv[i] : (v - x[i]) / (x[i + 1] - x[i]);
+    return t < 0 ? 0 : (t > 1 ? 1 : t);
+}
 
 /* Piecewise-linear curve y(x), clamped outside [x[0], x[n-1]]. */
 typedef struct curve {
@@ -25,7 +54,12 @@ typedef struct curve {
     double *ix;   /* 1/(x[i+1] - x[i]), or NULL (then divided per lookup) */
 } curve;
 
-double curve_eval(const curve *c, double x, size_t *cache);
+static inline double curve_eval(const curve *c, double x, size_t *cache)
+{
+    size_t i = table_find(c->x, c->n, x, cache);
+    double t = table_weight(x, c->x, c->ix, i);
+    return c->y[i] + t * (c->y[i + 1] - c->y[i]);
+}
 
 /* Bilinear grid z(x, y) over nx*ny nodes, z[i*ny + j] at (x[i], y[j]),
  * clamped outside the grid. */
@@ -40,6 +74,18 @@ typedef struct grid {
 /* Inverse interval widths of x[0..n) in a new array; NULL = no memory. */
 double *table_inverse_widths(const double *x, size_t n);
 
-double grid_eval(const grid *g, double x, double y, size_t *cx, size_t *cy);
+static inline double grid_eval(const grid *g, double x, double y,
+                               size_t *cx, size_t *cy)
+{
+    size_t i = table_find(g->x, g->nx, x, cx);
+    size_t j = table_find(g->y, g->ny, y, cy);
+    double tx = table_weight(x, g->x, g->ix, i);
+    double ty = table_weight(y, g->y, g->iy, j);
+    const double *r0 = g->z + i * g->ny + j;
+    const double *r1 = r0 + g->ny;
+    double a = r0[0] + ty * (r0[1] - r0[0]);
+    double b = r1[0] + ty * (r1[1] - r1[0]);
+    return a + tx * (b - a);
+}
 
 #endif
