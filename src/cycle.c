@@ -182,7 +182,7 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
             p++;
         }
     } else if (c >= 0) {
-        if (!num_scan_fast(p, end, &v[c], &p))
+        if (!num_scan_fast(p, &v[c], &p)) /* stops at *end at the latest */
             return 0;
     } else { /* a comment column: up to the comma, unless quoted */
         while (p < end && *p != ',' && *p != '"')
@@ -197,6 +197,8 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
 
 /* The common row: no quotes, short plain numbers, every value valid (a
  * quote stops a number or a gear, so such a line takes the general path).
+ * The line is followed by '\r', '\n' or a NUL (lineio_next), which
+ * ends every scan; the separator checks keep them inside the line.
  * Reads it straight from the line into *row; 1, or 0 when the general
  * path must parse the line (and report its errors). */
 static int fast_row(cycle_reader *r, const char *s, size_t len,
@@ -210,16 +212,16 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
     v[CC_GRADE] = v[CC_LIFT] = v[CC_STEER] = v[CC_HYD] = 0;
     for (f = 0; f < r->width; f++) {
         int c = r->fieldcol[f];
-        while (p < end && util_is_blank(*p))
+        while (util_is_blank(*p)) /* *end is not a blank */
             p++;
         if (c == CC_LIFT)
             lift_col = (long)(p - s) + 1;
         if (!fast_field(r, c, &p, end, v, &gear))
             return 0;
-        while (p < end && util_is_blank(*p))
+        while (util_is_blank(*p))
             p++;
         if (f + 1 < r->width) {
-            if (p >= end || *p != ',')
+            if (*p != ',') /* nor a comma */
                 return 0;
             p++;
         } else if (p != end) {

@@ -161,6 +161,9 @@ int ini_parse_string(const char *text, const char *name, ini_handler handler,
                      void *user, fcsim_error *err)
 {
     lineio io;
+    int rc;
     lineio_open_buffer(&io, text, strlen(text), name);
-    return ini_parse(&io, handler, user, err);
+    rc = ini_parse(&io, handler, user, err);
+    lineio_close(&io);
+    return rc;
 }

@@ -73,7 +73,7 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
                        "inside it",
                        what);
     }
-    io->buf = malloc(LINEIO_CAP);
+    io->buf = malloc(LINEIO_CAP + 1); /* + the NUL after the data */
     if (!io->buf) {
         close(fd);
         return err_nomem(err, path);
@@ -91,8 +91,10 @@ void lineio_close(lineio *io)
     if (io->fd >= 0)
         close(io->fd);
     free(io->buf);
+    free(io->tail);
     io->fd = -1;
     io->buf = NULL;
+    io->tail = NULL;
 }
 
 /* Refill the file buffer; -1 on read error. */
@@ -124,6 +126,7 @@ static int refill(lineio *io, fcsim_error *err)
             io->nul = (size_t)(z - io->buf);
     }
     io->end += (size_t)n;
+    io->buf[io->end] = '\0'; /* ends an unterminated last line */
     return 0;
 }
 
@@ -172,6 +175,23 @@ static int next_raw(lineio *io, const char **line, size_t *len,
     }
 }
 
+/* The last line of a buffer that does not end with a newline, copied
+ * with a NUL after it (the promise of lineio_next); 1 or -1. */
+static int copy_tail(lineio *io, const char **line, size_t len,
+                     fcsim_error *err)
+{
+    free(io->tail);
+    io->tail = malloc(len + 1);
+    if (!io->tail) {
+        err_nomem(err, io->name);
+        return -1;
+    }
+    memcpy(io->tail, *line, len);
+    io->tail[len] = '\0';
+    *line = io->tail;
+    return 1;
+}
+
 int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err)
 {
     const char *nul;
@@ -210,5 +230,7 @@ int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err)
                 "save it as plain text");
         return -1;
     }
+    if (io->fd < 0 && *line + *len == io->mem + io->mem_len)
+        return copy_tail(io, line, *len, err); /* nothing after it */
     return 1;
 }

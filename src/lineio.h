@@ -18,6 +18,8 @@ typedef struct lineio {
     int fd;             /* -1 when reading from memory */
     const char *mem;    /* memory source */
     size_t mem_len, mem_pos;
+    char *tail;         /* copy of an unterminated last line of mem, with
+                           a NUL after it */
     char *buf;          /* file source: read buffer */
     size_t cap, pos, end;
     int at_eof;
@@ -39,7 +41,10 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
                         const char *name);
 
 /* Next line: 1 and (*line, *len) set; 0 at end of input; -1 on error
- * (err filled).  The line stays valid until the next call. */
+ * (err filled).  The line stays valid until the next call.  The byte
+ * after it, (*line)[*len], can be read and is '\r', '\n' or '\0', so a
+ * scanner may stop at the first byte it does not want instead of
+ * checking the length as well. */
 int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err);
 
 void lineio_close(lineio *io);

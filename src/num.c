@@ -79,14 +79,16 @@ num_result num_parse(const char *s, size_t len, double *out)
     }
     if (len == 0)
         return NUM_EMPTY;
-    if (num_scan_fast(s, s + len, &v, &stop) && stop == s + len) {
+    if (len > NUM_TEXT_MAX)
+        return spelled_nonfinite(s, len) ? NUM_NONFINITE : NUM_SYNTAX;
+    memcpy(tmp, s, len); /* NUL-terminated for the scanners */
+    tmp[len] = '\0';
+    if (num_scan_fast(tmp, &v, &stop) && stop == tmp + len) {
         *out = v; /* the common short decimal */
         return NUM_OK;
     }
-    if (!is_decimal(s, len) || len > NUM_TEXT_MAX)
-        return spelled_nonfinite(s, len) ? NUM_NONFINITE : NUM_SYNTAX;
-    memcpy(tmp, s, len);
-    tmp[len] = '\0';
+    if (!is_decimal(tmp, len))
+        return spelled_nonfinite(tmp, len) ? NUM_NONFINITE : NUM_SYNTAX;
     v = strtod(tmp, NULL);
     if (!isfinite(v))
         return NUM_NONFINITE;

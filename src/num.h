@@ -21,39 +21,38 @@ num_result num_parse(const char *s, size_t len, double *out);
 /* Exact powers of ten, 10^0 .. 10^22 (the largest exactly representable). */
 extern const double num_pow10_exact[23];
 
-/* Parse the decimal number at s[0..) that ends before `end` or at the
- * first character that cannot continue it; *stop is where it ended.
- * Returns 1 with *out when it is a short decimal that the fast path reads
- * exactly (the same double as num_parse), 0 otherwise (not a number, or
- * one that needs num_parse's slow path).  Clinger's fast path: when the
- * digits fit in 2^53 and there are at most 22 decimals, m / 10^k is one
- * correctly rounded operation on exact operands -- the same double as
- * strtod.  Inline: the cycle reader calls it for every value.  (Reading
- * eight digits at a time was tried: the cycle's runs of 1 to 7 digits
- * made it slower than this loop.) */
-static inline int num_scan_fast(const char *s, const char *end, double *out,
-                                const char **stop)
+/* Parse the decimal number at s, which ends at the first byte that
+ * cannot continue it (the text must have such a byte: a separator, a
+ * line's terminator or a NUL); *stop is that byte.  Returns 1 with *out
+ * when it is a short decimal that the fast path reads exactly (the same
+ * double as num_parse), 0 otherwise (not a number, or one that needs
+ * num_parse's slow path).  Clinger's fast path: when the digits fit in
+ * 2^53 and there are at most 22 decimals, m / 10^k is one correctly
+ * rounded operation on exact operands -- the same double as strtod.
+ * Inline: the cycle reader calls it for every value.  (Reading eight
+ * digits at a time was tried: for the cycle's runs of 1 to 7 digits it
+ * was slower than this loop.) */
+static inline int num_scan_fast(const char *s, double *out, const char **stop)
 {
     const unsigned char *p = (const unsigned char *)s, *first;
-    const unsigned char *e = (const unsigned char *)end;
     unsigned long long m = 0;
     unsigned dig;
     long nint, nfrac = 0;
     int neg = 0;
-    if (p < e && (*p == '+' || *p == '-'))
+    if (*p == '+' || *p == '-')
         neg = *p++ == '-';
-    for (first = p; p < e && (dig = (unsigned)*p - '0') <= 9; p++)
+    for (first = p; (dig = (unsigned)*p - '0') <= 9; p++)
         m = m * 10 + dig;
     nint = p - first;
-    if (p < e && *p == '.') {
-        for (first = ++p; p < e && (dig = (unsigned)*p - '0') <= 9; p++)
+    if (*p == '.') {
+        for (first = ++p; (dig = (unsigned)*p - '0') <= 9; p++)
             m = m * 10 + dig;
         nfrac = p - first;
     }
     *stop = (const char *)p;
     /* no digits, long digit strings, exponents: the general path */
     if (nint + nfrac == 0 || nint + nfrac > 19 || m > (1ULL << 53) ||
-        nfrac > 22 || (p < e && (*p | 0x20) == 'e'))
+        nfrac > 22 || (*p | 0x20) == 'e')
         return 0;
     *out = (double)m / num_pow10_exact[nfrac];
     if (neg)
