@@ -120,11 +120,19 @@ size_t num_shortest(char *buf, size_t size, double x)
         return (size_t)snprintf(buf, size, "null");
     if (x == 0)
         x = 0; /* drop the sign of -0 */
-    for (p = 1; p <= 17; p++) {
+    /* The shortest that reads back has at most 15 digits exactly when
+     * the 15-digit form reads back (and then "%.15g", which drops
+     * trailing zeros, is that form): a decimal of p <= 15 digits inside
+     * x's rounding interval (half-width <= 2^-53 |x|) is the nearest
+     * point of the 15-digit grid (half-spacing >= 5e-16 |x|).  So 15,
+     * then 16, then 17 (which always reads back). */
+    for (p = 15; p < 17; p++) {
         snprintf(tmp, sizeof tmp, "%.*g", p, x);
         if (strtod(tmp, NULL) == x)
             break;
     }
+    if (p == 17)
+        snprintf(tmp, sizeof tmp, "%.17g", x);
     e = strchr(tmp, 'e');
     if (e && fabs(x) >= 1 && fabs(x) < 1e17) {
         /* an integer-valued magnitude: "1e+01" reads better as "10" */

@@ -71,6 +71,67 @@ TEST(num_shortest_round_trips)
     }
 }
 
+/* num_shortest as first written: every precision from 1 up. */
+static void shortest_by_search(char *buf, size_t size, double x)
+{
+    char tmp[40];
+    const char *e;
+    int p;
+    if (x == 0)
+        x = 0;
+    for (p = 1; p <= 17; p++) {
+        snprintf(tmp, sizeof tmp, "%.*g", p, x);
+        if (strtod(tmp, NULL) == x)
+            break;
+    }
+    e = strchr(tmp, 'e');
+    if (e && fabs(x) >= 1 && fabs(x) < 1e17) {
+        int exponent = atoi(e + 1), d = p - 1 - exponent;
+        char alt[40];
+        snprintf(alt, sizeof alt, "%.*f", d > 0 ? d : 0, x);
+        if (strtod(alt, NULL) == x) {
+            snprintf(buf, size, "%s", alt);
+            return;
+        }
+    }
+    snprintf(buf, size, "%s", tmp);
+}
+
+/* Starting the search at 15 digits gives the same text as searching from
+ * 1: short decimals, integers, powers of ten, random doubles. */
+TEST(num_shortest_equals_the_full_search)
+{
+    static const double some[] = {0.1, 0.5, 4.3, 132.5, 1500, 75000, 3e5,
+                                  1e15, 1.25e16, 1e17, 1e23, 5e-5, 1e-7,
+                                  123456789012345.6, 1500000000000000.5,
+                                  9007199254740993.0, 2.5e6, -0.0, -2.75};
+    char got[64], want[64];
+    unsigned long seed = 777;
+    size_t k;
+    int i, bad = 0;
+    for (k = 0; k < sizeof some / sizeof some[0]; k++) {
+        num_shortest(got, sizeof got, some[k]);
+        shortest_by_search(want, sizeof want, some[k]);
+        CHECK_STR(got, want);
+    }
+    for (i = 0; i < 100000; i++) {
+        double x;
+        seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+        x = (double)(seed >> 11) / 9007199254740992.0;
+        if (i % 3 == 0) /* few digits: a short decimal, read */
+            x = strtod((snprintf(want, sizeof want, "%.*g", 1 + i % 15,
+                                 x * pow(10, (double)(i % 30) - 10)),
+                        want),
+                       NULL);
+        else
+            x = (x - 0.5) * pow(10, (double)(i % 44) - 22);
+        num_shortest(got, sizeof got, x);
+        shortest_by_search(want, sizeof want, x);
+        bad += strcmp(got, want) != 0;
+    }
+    CHECK(bad == 0);
+}
+
 TEST(num_fixed_matches_printf_without_negative_zero)
 {
     char buf[NUM_FIXED_MAX + 1];
