@@ -263,6 +263,12 @@ int main(int argc, char **argv)
             "ms");
         unlink(tiny);
     }
+    if (access("/bin/true", X_OK) == 0) { /* what any process costs here */
+        char *av[] = {"/bin/true", NULL};
+        long r;
+        row("process creation alone: /bin/true (process wall)",
+            time_process(av, 41, &r), 1e3, "ms");
+    }
     row("reference run with the per-step CSV (process wall)", b, 1e3, "ms");
     printf("| per-step CSV, extra (median difference) | %.3f | | | ms |\n",
            (b.med - a.med) * 1e3);

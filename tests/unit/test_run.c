@@ -1,8 +1,10 @@
 /* test_run.c -- whole runs: hand-worked operating points, infeasibility,
  * the energy audit on every fixture, streaming = in-memory. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "fcsim.h"
@@ -501,4 +503,75 @@ TEST(run_every_key_at_its_range_ends_stays_finite)
         }
     }
     CHECK(runs >= 60); /* most ends are runnable, not relation errors */
+}
+
+/* A 300-row cycle at 5 km/h; row `bad` (1-based data row, 0: none) has
+ * lift 0.25 (simple.ini cannot lift) or, with `text`, a speed that is
+ * not a number.  malloc'd. */
+static char *batch_cycle(int bad, int text)
+{
+    char *s = malloc(300 * 24 + 64);
+    size_t len = 0;
+    int i;
+    if (!s)
+        return NULL;
+    len += (size_t)sprintf(s, "time_s,speed_kmh,lift_mps\n");
+    for (i = 1; i <= 300; i++)
+        len += (size_t)sprintf(s + len, "%d,%s,%s\n", i,
+                               i == bad && text ? "x" : "5",
+                               i == bad && !text ? "0.25" : "0");
+    return s;
+}
+
+/* Steps go to the callback in batches; the observable order is still one
+ * at a time: every step before an error or a stop arrives, none after. */
+TEST(run_steps_before_an_error_or_a_stop_all_arrive)
+{
+    char *lift = batch_cycle(200, 0), *bad = batch_cycle(200, 1);
+    char *plain = batch_cycle(0, 0);
+    char path[] = "/tmp/fcsim-test-XXXXXX";
+    capture cap;
+    fcsim_summary s;
+    fcsim_error err;
+    fcsim_vehicle *v = NULL;
+    FILE *f;
+    int fd;
+    CHECK(lift && bad && plain);
+    if (!lift || !bad || !plain)
+        goto done;
+    /* an interval's error at row 200: the 198 intervals before it */
+    CHECK(run_text(FIX "simple.ini", NULL, lift, &cap, &s, &err) < 0);
+    CHECK(cap.n == 198);
+    CHECK_HAS(err.text, "c.csv:201:");
+    /* a stop at the 70th step: 70 steps, the stop names its line */
+    memset(&cap, 0, sizeof cap);
+    cap.stop_after = 70;
+    CHECK(fcsim_vehicle_load(FIX "simple.ini", &v, &err) == FCSIM_OK);
+    {
+        fcsim_cycle *c = NULL;
+        CHECK(fcsim_cycle_load_buffer(plain, strlen(plain), "c.csv", &c,
+                                      &err) == FCSIM_OK);
+        CHECK(fcsim_run(v, c, grab, &cap, &s, &err) == FCSIM_ESTOPPED);
+        CHECK(cap.n == 70);
+        CHECK(err.line == 72); /* data row 71 ends step 70 */
+        fcsim_cycle_free(c);
+    }
+    /* the reader's error at row 200 of a streamed file: 198 steps first */
+    fd = mkstemp(path);
+    CHECK(fd >= 0);
+    f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (f) {
+        fputs(bad, f);
+        fclose(f);
+        memset(&cap, 0, sizeof cap);
+        CHECK(fcsim_run_file(v, path, grab, &cap, &s, &err) == FCSIM_EINPUT);
+        CHECK(cap.n == 198);
+        CHECK(err.line == 201 && err.col == 5);
+        unlink(path);
+    }
+done:
+    fcsim_vehicle_free(v);
+    free(lift);
+    free(bad);
+    free(plain);
 }
