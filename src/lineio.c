@@ -104,8 +104,8 @@ static int refill(lineio *io, fcsim_error *err)
     if (io->pos > 0) {
         memmove(io->buf, io->buf + io->pos, io->end - io->pos);
         io->end -= io->pos;
-        if (io->nul != LINEIO_NO_NUL)
-            io->nul -= io->pos;
+        if (io->nul != LINEIO_NO_NUL) /* a NUL in a read line was an error */
+            io->nul = io->nul >= io->pos ? io->nul - io->pos : LINEIO_NO_NUL;
         io->pos = 0;
     }
     do

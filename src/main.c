@@ -371,7 +371,8 @@ static int out_open(outfile *o, const char *target)
 /* Write the gathered block. */
 static void out_flush_block(outfile *o)
 {
-    if (!o->failed && o->used > 0 && fwrite(o->blk, 1, o->used, o->f) != o->used) {
+    if (!o->failed && o->used > 0 &&
+        fwrite(o->blk, 1, o->used, o->f) != o->used) {
         o->failed = 1;
         o->saved_errno = errno;
     }

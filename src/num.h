@@ -32,27 +32,45 @@ extern const double num_pow10_exact[23];
  * Inline: the cycle reader calls it for every value.  (Reading eight
  * digits at a time was tried: for the cycle's runs of 1 to 7 digits it
  * was slower than this loop.) */
+/* The digits at p added to *m (m = m * 10^k + digits), two per step (the
+ * byte after a digit can always be read: at worst the terminator); the
+ * first byte that is not a digit. */
+static inline const unsigned char *num_digits(const unsigned char *p,
+                                              unsigned long long *m)
+{
+    unsigned d0, d1;
+    while ((d0 = (unsigned)p[0] - '0') <= 9) {
+        if ((d1 = (unsigned)p[1] - '0') > 9) {
+            *m = *m * 10 + d0;
+            return p + 1;
+        }
+        *m = *m * 100 + d0 * 10 + d1;
+        p += 2;
+    }
+    return p;
+}
+
 static inline int num_scan_fast(const char *s, double *out, const char **stop)
 {
     const unsigned char *p = (const unsigned char *)s, *first;
     unsigned long long m = 0;
-    unsigned dig;
     long nint, nfrac = 0;
     int neg = 0;
     if (*p == '+' || *p == '-')
         neg = *p++ == '-';
-    for (first = p; (dig = (unsigned)*p - '0') <= 9; p++)
-        m = m * 10 + dig;
+    first = p;
+    p = num_digits(p, &m);
     nint = p - first;
     if (*p == '.') {
-        for (first = ++p; (dig = (unsigned)*p - '0') <= 9; p++)
-            m = m * 10 + dig;
+        first = ++p;
+        p = num_digits(p, &m);
         nfrac = p - first;
     }
     *stop = (const char *)p;
-    /* no digits, long digit strings, exponents: the general path */
-    if (nint + nfrac == 0 || nint + nfrac > 19 || m > (1ULL << 53) ||
-        nfrac > 22 || (*p | 0x20) == 'e')
+    /* no digits, more than 19 (then also m may have wrapped; nfrac <= 22
+     * follows), beyond 2^53, exponents: the general path */
+    if ((unsigned long)(nint + nfrac) - 1 > 18 || m > (1ULL << 53) ||
+        (*p | 0x20) == 'e')
         return 0;
     *out = (double)m / num_pow10_exact[nfrac];
     if (neg)
@@ -92,8 +110,9 @@ static const char num_pairs[] =
     "50515253545556575859606162636465666768697071727374"
     "75767778798081828384858687888990919293949596979899";
 
-#if defined(__GNUC__) && defined(__BYTE_ORDER__) && \
-    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+/* NUM_NO_SWAR forces the portable path (to test it on this machine). */
+#if !defined(NUM_NO_SWAR) && defined(__GNUC__) && \
+    defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 #define NUM_SWAR 1
 /* v < 10^8 as 8 ASCII digits (leading zeros) in a little-endian word:
  * four pairs from the table, assembled in a register (building them in
@@ -169,9 +188,9 @@ NUM_INLINE size_t num_fixed_inline(char *buf, double x, int d)
         unsigned long long w = num_digits8((unsigned)r), part;
         unsigned keep = 7 - (unsigned)d; /* index of the last integer digit */
         /* skip leading '0's, but not past `keep` */
-        unsigned lead = (unsigned)__builtin_ctzll(
-                            (w ^ 0x3030303030303030ULL) | 0x80ULL << (8 * keep)) >>
-                        3;
+        unsigned long long nonzero = (w ^ 0x3030303030303030ULL) |
+                                     0x80ULL << (8 * keep);
+        unsigned lead = (unsigned)__builtin_ctzll(nonzero) >> 3;
         part = w >> (8 * lead);
         memcpy(q, &part, 8);
         q += 8 - (unsigned)d - lead;

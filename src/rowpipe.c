@@ -43,7 +43,8 @@ struct rowpipe {
  * also gives up waiting when the runner stopped). */
 static int ready(rowpipe *p, block *b, int want)
 {
-    return atomic_load(&b->full) == want || (want == 0 && atomic_load(&p->stop));
+    return atomic_load(&b->full) == want ||
+           (want == 0 && atomic_load(&p->stop));
 }
 
 /* Wait until ready(p, b, want): poll, then poll and yield the processor
