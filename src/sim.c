@@ -163,6 +163,7 @@ typedef struct interval {
     double n_t, w_t;        /* turbine speed rpm, rad/s */
     double t_req;           /* turbine torque the wheels need (traction) */
     int traction;           /* drive or creep */
+    tc_point solved;        /* the converter carrying t_req (traction) */
     double floor;           /* engine speed floor, rpm */
     double lift_need;       /* engine speed the lift flow needs (0: none) */
     unsigned flags;
@@ -259,13 +260,35 @@ static void converter_held(run *r, interval *iv)
     iv->t_turb = pt.mu * iv->t_pump; /* of the scaled pump torque */
 }
 
-/* Engine speed and converter torques for the interval's mode. */
-static void step_converter(run *r, interval *iv)
+/* Turbine speed and torque, and for traction the converter point that
+ * carries the torque -- what depends on the cycle only, not on the
+ * engine speed of the interval before. */
+static void step_turbine(run *r, interval *iv)
 {
     const model *m = r->m;
     const driveline_gear *g;
     iv->traction = 0;
     iv->n_t = iv->w_t = iv->t_req = 0;
+    if (iv->gear == 'N' || !(iv->v > 0))
+        return;
+    g = iv->gear == 'R' ? &m->rev : &m->fwd;
+    iv->n_t = g->rpm_per_mps * iv->v;
+    iv->w_t = iv->n_t * UTIL_RPM_TO_RAD;
+    if (!(iv->rl.force > 0))
+        return;
+    iv->traction = 1;
+    iv->t_req = g->nm_per_n * iv->rl.force;
+    /* a table scaled by f carries T at the point where the unscaled one
+     * carries T/f; the pump torque T_t/mu is the same */
+    tc_solve(m->tc, iv->n_t,
+             m->tc_factor == 1 ? iv->t_req : iv->t_req / m->tc_factor,
+             &r->c_tc, &iv->solved);
+    iv->solved.t_pump *= m->tc_factor;
+}
+
+/* Engine speed and converter torques for the interval's mode. */
+static void step_converter(run *r, interval *iv)
+{
     iv->nu = iv->t_pump = iv->t_turb = 0;
     iv->n_e = iv->floor;
     if (iv->gear == 'N') {
@@ -274,39 +297,21 @@ static void step_converter(run *r, interval *iv)
             iv->flags |= FCSIM_FLAG_NEUTRAL;
         return;
     }
-    g = iv->gear == 'R' ? &m->rev : &m->fwd;
     if (!(iv->v > 0)) {
         iv->mode = FCSIM_MODE_STALL;
         converter_held(r, iv);
-        return;
-    }
-    iv->n_t = g->rpm_per_mps * iv->v;
-    iv->w_t = iv->n_t * UTIL_RPM_TO_RAD;
-    if (!(iv->rl.force > 0)) {
+    } else if (!iv->traction) {
         iv->mode = FCSIM_MODE_BRAKE;
         converter_held(r, iv);
-        return;
-    }
-    iv->traction = 1;
-    iv->t_req = g->nm_per_n * iv->rl.force;
-    {
-        tc_point pt;
-        /* a table scaled by f carries T at the point where the unscaled
-         * one carries T/f; the pump torque T_t/mu is the same */
-        tc_solve(m->tc, iv->n_t,
-                 m->tc_factor == 1 ? iv->t_req : iv->t_req / m->tc_factor,
-                 &r->c_tc, &pt);
-        pt.t_pump *= m->tc_factor;
-        if (pt.n_pump >= iv->floor) {
-            iv->mode = FCSIM_MODE_DRIVE;
-            iv->n_e = pt.n_pump;
-            iv->nu = pt.nu;
-            iv->t_pump = pt.t_pump;
-            iv->t_turb = iv->t_req;
-        } else {
-            iv->mode = FCSIM_MODE_CREEP;
-            converter_held(r, iv);
-        }
+    } else if (iv->solved.n_pump >= iv->floor) {
+        iv->mode = FCSIM_MODE_DRIVE;
+        iv->n_e = iv->solved.n_pump;
+        iv->nu = iv->solved.nu;
+        iv->t_pump = iv->solved.t_pump;
+        iv->t_turb = iv->t_req;
+    } else {
+        iv->mode = FCSIM_MODE_CREEP;
+        converter_held(r, iv);
     }
 }
 
@@ -441,23 +446,33 @@ static int step_report(run *r, const cycle_row *b, const interval *iv,
     return r->npend == RUN_BATCH ? flush_steps(r, err) : 0;
 }
 
-/* One interval from row a to row b; 0 or -1. */
-static int run_interval(run *r, const cycle_row *a, const cycle_row *b,
-                        fcsim_error *err)
+/* The first half of the interval from row a to row b: what depends on
+ * the two rows only.  A batch of intervals gets this half first, so that
+ * their converter solves (a square root and divisions each) overlap
+ * instead of waiting on one another's engine speed. */
+static void interval_prepare(run *r, const cycle_row *a, const cycle_row *b,
+                             interval *iv)
 {
-    interval iv;
-    step_motion(r, a, b, &iv);
-    step_roadload(r->m, a, b, &iv);
-    if (step_speed_floor(r, b, &iv, err) < 0)
+    step_motion(r, a, b, iv);
+    step_roadload(r->m, a, b, iv);
+    step_turbine(r, iv);
+}
+
+/* The second half, in order: from the last interval's engine speed on;
+ * 0 or -1. */
+static int interval_finish(run *r, const cycle_row *b, interval *iv,
+                           fcsim_error *err)
+{
+    if (step_speed_floor(r, b, iv, err) < 0)
         return -1;
-    step_converter(r, &iv);
-    if (iv.lift_need > iv.n_e) /* the pump cannot deliver the lift flow */
-        iv.flags |= FCSIM_FLAG_LIFT;
-    step_hydraulics(r, b, &iv);
-    step_auxiliaries(r, &iv);
-    step_engine(r, &iv);
-    step_account(r, b, &iv);
-    return step_report(r, b, &iv, err);
+    step_converter(r, iv);
+    if (iv->lift_need > iv->n_e) /* the pump cannot deliver the lift flow */
+        iv->flags |= FCSIM_FLAG_LIFT;
+    step_hydraulics(r, b, iv);
+    step_auxiliaries(r, iv);
+    step_engine(r, iv);
+    step_account(r, b, iv);
+    return step_report(r, b, iv, err);
 }
 
 /* ------------------------------------------------------------------ */
@@ -512,6 +527,7 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
     run r;
     cycle_row row[RUN_BATCH + 1]; /* the last row of the previous batch,
                                      then this batch's */
+    interval iv[RUN_BATCH];
     size_t n = 0, i;
     int got;
     memset(&r, 0, sizeof r);
@@ -532,7 +548,9 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
         for (n = 0; n < RUN_BATCH && (got = next(ctx, &row[n + 1], err)) > 0;)
             n++;
         for (i = 0; i < n; i++)
-            if (run_interval(&r, &row[i], &row[i + 1], err) < 0) {
+            interval_prepare(&r, &row[i], &row[i + 1], &iv[i]);
+        for (i = 0; i < n; i++)
+            if (interval_finish(&r, &row[i + 1], &iv[i], err) < 0) {
                 got = -1;
                 break;
             }
