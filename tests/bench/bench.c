@@ -77,13 +77,17 @@ static double spawn_time(char *const argv[], long *rss_kb)
     return now() - t0;
 }
 
+/* Runs per process figure: wall times here drift for seconds at a time,
+ * and 101 runs (a fraction of a second each figure) span more of it. */
+#define PROCESS_RUNS 101
+
 /* Median etc. of n process runs; *rss the largest peak RSS in KB. */
 static stat3 time_process(char *const argv[], int n, long *rss)
 {
-    double v[64];
+    double v[PROCESS_RUNS];
     int i;
     *rss = 0;
-    for (i = 0; i < n && i < 64; i++) {
+    for (i = 0; i < n && i < PROCESS_RUNS; i++) {
         long r;
         v[i] = spawn_time(argv, &r);
         if (r > *rss)
@@ -236,13 +240,13 @@ int main(int argc, char **argv)
     run_summary[3] = "--format";
     run_summary[4] = "csv";
     run_summary[5] = NULL;
-    a = time_process(run_summary, 41, &rss_a);
+    a = time_process(run_summary, PROCESS_RUNS, &rss_a);
     snprintf(steps, sizeof steps, "%s/steps.csv", tmp);
     memcpy(run_steps, run_summary, 5 * sizeof *run_steps);
     run_steps[5] = "-o";
     run_steps[6] = steps;
     run_steps[7] = NULL;
-    b = time_process(run_steps, 41, &rss_b);
+    b = time_process(run_steps, PROCESS_RUNS, &rss_b);
     scaling(fcsim, vehicle, tmp, nsizes, sizes, scale_out, sizeof scale_out);
     row("reference run, summary only (process wall)", a, 1e3, "ms");
     {   /* the floor: start-up, loading the truck, a 2-row cycle */
@@ -258,7 +262,7 @@ int main(int argc, char **argv)
             fputs("time_s,speed_kmh\n0,0\n1,0\n", f);
             fclose(f);
         }
-        t = time_process(av, 41, &r);
+        t = time_process(av, PROCESS_RUNS, &r);
         row("start-up floor: same truck, 2-row cycle (process wall)", t, 1e3,
             "ms");
         unlink(tiny);
@@ -267,7 +271,7 @@ int main(int argc, char **argv)
         char *av[] = {"/bin/true", NULL};
         long r;
         row("process creation alone: /bin/true (process wall)",
-            time_process(av, 41, &r), 1e3, "ms");
+            time_process(av, PROCESS_RUNS, &r), 1e3, "ms");
     }
     row("reference run with the per-step CSV (process wall)", b, 1e3, "ms");
     printf("| per-step CSV, extra (median difference) | %.3f | | | ms |\n",
