@@ -166,11 +166,16 @@ static long file_size(const char *path)
     return stat(path, &st) == 0 ? (long)st.st_size : 0;
 }
 
-/* Read a file once so that timings see the page cache. */
+/* Read a file once so that timings see the page cache; first write out
+ * what this bench (or the build before it) left dirty in the page cache,
+ * so that the kernel's flusher does not share the CPUs with the runs
+ * measured next. */
 static void warm(const char *path)
 {
     char buf[1 << 16];
-    int fd = open(path, O_RDONLY);
+    int fd;
+    sync();
+    fd = open(path, O_RDONLY);
     while (fd >= 0 && read(fd, buf, sizeof buf) > 0)
         ;
     if (fd >= 0)
@@ -247,6 +252,7 @@ int main(int argc, char **argv)
     run_steps[6] = steps;
     run_steps[7] = NULL;
     b = time_process(run_steps, PROCESS_RUNS, &rss_b);
+    sync(); /* the per-step runs' 200 MB, before the next figures */
     scaling(fcsim, vehicle, tmp, nsizes, sizes, scale_out, sizeof scale_out);
     row("reference run, summary only (process wall)", a, 1e3, "ms");
     {   /* the floor: start-up, loading the truck, a 2-row cycle */
@@ -262,6 +268,7 @@ int main(int argc, char **argv)
             fputs("time_s,speed_kmh\n0,0\n1,0\n", f);
             fclose(f);
         }
+        warm(tiny); /* and the scaling cycles written out */
         t = time_process(av, PROCESS_RUNS, &r);
         row("start-up floor: same truck, 2-row cycle (process wall)", t, 1e3,
             "ms");
