@@ -27,7 +27,7 @@ TEST_OBJ := $(TEST_SRC:tests/unit/%.c=$(BUILD)/obj/test_%.o)
 REF_CYCLE   := cycles/vdi2198.csv
 REF_VEHICLE := data/tmsn-alf-3500/vehicle.ini
 
-.PHONY: all run test install clean cycles asan leakcheck bench
+.PHONY: all run test install clean cycles asan leakcheck bench FORCE
 all: $(BUILD)/fcsim $(BUILD)/libfcsim.a
 
 $(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
@@ -47,11 +47,18 @@ $(BUILD)/libfcsim.a: $(LIB_OBJ)
 # about 0.2 ms of the reference run's 2 ms (docs/performance.md).  Without
 # the archives, or with LINK=dynamic, it is linked against the shared ones.
 LINK ?= static
-$(BUILD)/fcsim: $(BUILD)/obj/main.o $(BUILD)/libfcsim.a
+$(BUILD)/fcsim: $(BUILD)/obj/main.o $(BUILD)/libfcsim.a $(BUILD)/link.mode
 	@echo "  LINK    $@ ($(LINK))"
-	@if [ "$(LINK)" = static ] && \
-	    $(CC) $(ALL_CFLAGS) -static $^ $(LDLIBS) -o $@ 2>/dev/null; then :; \
-	else $(CC) $(ALL_CFLAGS) $^ $(LDLIBS) -o $@; fi
+	@if [ "$(LINK)" = static ] && $(CC) $(ALL_CFLAGS) -static \
+	    $(BUILD)/obj/main.o $(BUILD)/libfcsim.a $(LDLIBS) -o $@ 2>/dev/null; \
+	then :; else $(CC) $(ALL_CFLAGS) $(BUILD)/obj/main.o \
+	    $(BUILD)/libfcsim.a $(LDLIBS) -o $@; fi
+
+# The link mode of the last build: touched only when LINK changes, so
+# that `make LINK=dynamic` after `make` links again.
+$(BUILD)/link.mode: FORCE | $(BUILD)/obj
+	@echo "$(LINK)" | cmp -s - $@ || echo "$(LINK)" >$@
+FORCE:
 
 $(BUILD)/obj/test_%.o: tests/unit/%.c $(HEADERS) tests/unit/check.h \
                        tests/unit/tests.def | $(BUILD)/obj

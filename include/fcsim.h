@@ -312,7 +312,8 @@ typedef struct fcsim_summary {
  * run.  Return 0 to go on, non-zero to stop the run (the run then returns
  * FCSIM_ESTOPPED; no later step is reported).  The run simulates up to 64
  * intervals ahead of the callback: the steps are handed over in batches
- * so that the intervals are computed back to back. */
+ * so that the intervals are computed back to back.  (A cycle read from a
+ * pipe is run, and reported, one row at a time, as its rows arrive.) */
 typedef int (*fcsim_step_fn)(void *user, const fcsim_step *step);
 
 /* Run a loaded cycle.  on_step may be NULL.  The vehicle's key relations
@@ -327,8 +328,8 @@ fcsim_status fcsim_run(const fcsim_vehicle *vehicle, const fcsim_cycle *cycle,
 /* Run a cycle file while reading it (memory does not grow with its
  * length).  A bad row stops the run with FCSIM_EINPUT after the steps
  * before it were reported, so callers that write per-step output must
- * discard it on failure.  A file of 8 MiB or more (or a pipe) is read
- * and checked on a second thread, started and joined within the call;
+ * discard it on failure.  A regular file of 8 MiB or more is read and
+ * checked on a second thread, started and joined within the call;
  * the results, the steps and the errors are the same as on one thread.
  * Returns as fcsim_run, plus FCSIM_EIO. */
 fcsim_status fcsim_run_file(const fcsim_vehicle *vehicle,

@@ -466,17 +466,23 @@ static int out_finish(outfile *o)
 }
 
 /* Give the finished file `tmp` the name `target`, atomically; 0 or -1
- * (errno set).  Where the target exists, the two are exchanged and the
- * old file is then removed: on ext4, a rename over an existing file
- * makes the kernel allocate and start writing the new file's blocks
- * there and then (its "replace via rename" safeguard), which was 1.5 ms
- * of a 2 MB per-step CSV; an exchange does not (docs/performance.md).
- * Elsewhere, or where the file system cannot exchange, a rename. */
+ * (errno set).  Where the target is an existing regular file, the two
+ * are exchanged and the old file is then removed: on ext4, a rename over
+ * an existing file makes the kernel allocate and start writing the new
+ * file's blocks there and then (its "replace via rename" safeguard),
+ * which was 1.5 ms of a 2 MB per-step CSV; an exchange does not
+ * (docs/performance.md).  Otherwise, or where the file system cannot
+ * exchange, a rename. */
 static int replace_file(const char *tmp, const char *target)
 {
 #ifdef RENAME_EXCHANGE
-    if (renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
-        unlink(tmp); /* now the old file */
+    struct stat st;
+    if (lstat(target, &st) == 0 && S_ISREG(st.st_mode) &&
+        renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
+        if (unlink(tmp) != 0) /* tmp now names the old file */
+            fprintf(stderr, "%s: warning: the previous %s stays behind as "
+                            "%s: %s\n",
+                    target, target, tmp, strerror(errno));
         return 0;
     }
 #endif

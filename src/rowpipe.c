@@ -49,7 +49,8 @@ static int ready(rowpipe *p, block *b, int want)
 
 /* Wait until ready(p, b, want): poll, then poll and yield the processor
  * (the peer may be waiting for it: both threads on one CPU), and sleep
- * only when the peer is slow for long (a cycle read from a slow pipe). */
+ * only when the peer is slow for long (a slow disk, or a step callback
+ * that takes its time). */
 static void wait_for(rowpipe *p, block *b, int want)
 {
     long i;

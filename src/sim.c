@@ -151,6 +151,7 @@ typedef struct run {
     double t0;
     fcsim_step_fn on_step;
     void *user;
+    size_t batch;                 /* rows read, and steps handed, at once */
     size_t npend;                 /* steps not yet handed to on_step */
     fcsim_step pend[RUN_BATCH];
     long pend_line[RUN_BATCH];    /* their cycle lines */
@@ -443,7 +444,7 @@ static int step_report(run *r, const cycle_row *b, const interval *iv,
     s->fuel_g_per_h = iv->fuel_rate;
     s->fuel_g = r->fuel_g;
     s->flags = iv->flags;
-    return r->npend == RUN_BATCH ? flush_steps(r, err) : 0;
+    return r->npend == r->batch ? flush_steps(r, err) : 0;
 }
 
 /* The first half of the interval from row a to row b: what depends on
@@ -480,6 +481,16 @@ static int interval_finish(run *r, const cycle_row *b, interval *iv,
 /* ------------------------------------------------------------------ */
 
 typedef int (*next_row_fn)(void *ctx, cycle_row *row, fcsim_error *err);
+
+/* Where a run's rows come from. */
+typedef struct row_source {
+    next_row_fn next;
+    void *ctx;
+    const char *name;   /* for messages */
+    int has_hyd;        /* the cycle has a hyd_kw column */
+    size_t batch;       /* RUN_BATCH, or 1 for a pipe: its rows are used
+                           as they arrive, not when 64 have */
+} row_source;
 
 static void summarize(const run *r, double t_end, fcsim_summary *s)
 {
@@ -519,8 +530,7 @@ static void summarize(const run *r, double t_end, fcsim_summary *s)
     e->fuel = r->fuel_g * m->lhv;
 }
 
-static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
-                             const char *source, int has_hyd,
+static fcsim_status run_rows(const model *m, const row_source *src,
                              fcsim_step_fn on_step, void *user,
                              fcsim_summary *summary, fcsim_error *err)
 {
@@ -532,20 +542,22 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
     int got;
     memset(&r, 0, sizeof r);
     r.m = m;
-    r.source = source;
-    r.has_hyd = has_hyd;
+    r.source = src->name;
+    r.has_hyd = src->has_hyd;
     r.on_step = on_step;
     r.user = user;
+    r.batch = src->batch;
     r.first_bad = NAN;
     r.n_prev = m->idle_rpm;
-    got = next(ctx, &row[0], err);
+    got = src->next(src->ctx, &row[0], err);
     if (got > 0)
         r.t0 = row[0].t;
     /* rows are read a batch at a time, then simulated back to back; an
      * error while reading comes after the intervals before it, as it
      * would one row at a time */
     while (got > 0) {
-        for (n = 0; n < RUN_BATCH && (got = next(ctx, &row[n + 1], err)) > 0;)
+        for (n = 0;
+             n < r.batch && (got = src->next(src->ctx, &row[n + 1], err)) > 0;)
             n++;
         for (i = 0; i < n; i++)
             interval_prepare(&r, &row[i], &row[i + 1], &iv[i]);
@@ -563,7 +575,7 @@ static fcsim_status run_rows(const model *m, next_row_fn next, void *ctx,
     if (r.npend > 0 && flush_steps(&r, err) < 0)
         got = -1;
     if (got == 0 && r.intervals == 0)
-        err_set(err, FCSIM_EINPUT, source, 0, 0,
+        err_set(err, FCSIM_EINPUT, src->name, 0, 0,
                 "the cycle has fewer than two data rows; it needs at least "
                 "one interval");
     if (got == 0 && r.intervals > 0)
@@ -600,10 +612,12 @@ static int next_file(void *ctx, cycle_row *row, fcsim_error *err)
 #endif
 
 /* Non-zero when the file is worth reading on a second thread: a large
- * file, or a stream of unknown length. */
+ * regular file.  Not a pipe: rows move between the threads in blocks, so
+ * a slow writer would hold back rows already written, and a reader
+ * blocked in read() would hold up the end of a run that stopped early. */
 static int worth_a_thread(const cycle_reader *rd)
 {
-    return rd->csv.io.size < 0 || rd->csv.io.size >= PIPE_MIN_BYTES;
+    return rd->csv.io.size >= PIPE_MIN_BYTES;
 }
 
 fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
@@ -611,7 +625,8 @@ fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
                        fcsim_summary *summary, fcsim_error *err)
 {
     fcsim_error local;
-    mem_src src;
+    mem_src mem;
+    row_source src;
     model m;
     fcsim_status st;
     if (!err)
@@ -621,10 +636,14 @@ fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
     st = model_prepare(v, &m, err);
     if (st != FCSIM_OK)
         return st;
-    src.c = c;
-    src.i = 0;
-    st = run_rows(&m, next_mem, &src, c->name, c->has_hyd, on_step, user,
-                  summary, err);
+    mem.c = c;
+    mem.i = 0;
+    src.next = next_mem;
+    src.ctx = &mem;
+    src.name = c->name;
+    src.has_hyd = c->has_hyd;
+    src.batch = RUN_BATCH;
+    st = run_rows(&m, &src, on_step, user, summary, err);
     model_free(&m);
     return st;
 }
@@ -647,14 +666,14 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
         return st;
     st = cycle_reader_open(&rd, path, err);
     if (st == FCSIM_OK) {
-        int has_hyd = rd.col[CC_HYD] >= 0;
         rowpipe *pipe = worth_a_thread(&rd) ? rowpipe_start(&rd) : NULL;
-        if (pipe)
-            st = run_rows(&m, rowpipe_next, pipe, path, has_hyd, on_step,
-                          user, summary, err);
-        else
-            st = run_rows(&m, next_file, &rd, path, has_hyd, on_step, user,
-                          summary, err);
+        row_source src;
+        src.next = pipe ? rowpipe_next : next_file;
+        src.ctx = pipe ? (void *)pipe : (void *)&rd;
+        src.name = path;
+        src.has_hyd = rd.col[CC_HYD] >= 0;
+        src.batch = rd.csv.io.size >= 0 ? RUN_BATCH : 1; /* 1: a pipe */
+        st = run_rows(&m, &src, on_step, user, summary, err);
         rowpipe_stop(pipe);
         cycle_reader_close(&rd);
     }
