@@ -480,9 +480,9 @@ static int replace_file(const char *tmp, const char *target)
     if (lstat(target, &st) == 0 && S_ISREG(st.st_mode) &&
         renameat2(AT_FDCWD, tmp, AT_FDCWD, target, RENAME_EXCHANGE) == 0) {
         if (unlink(tmp) != 0) /* tmp now names the old file */
-            fprintf(stderr, "%s: warning: the previous %s stays behind as "
-                            "%s: %s\n",
-                    target, target, tmp, strerror(errno));
+            fprintf(stderr, "%s: warning: the file it replaced stays "
+                            "behind as %s (%s)\n",
+                    target, tmp, strerror(errno));
         return 0;
     }
 #endif
