@@ -143,7 +143,6 @@ typedef struct run {
     int has_hyd;            /* the cycle has a hyd_kw column */
     size_t c_tc, c_held, c_fl, c_fx, c_fy; /* lookup caches */
     double n_prev;          /* engine speed of the last interval, rpm */
-    double last_dt, last_inv_dt; /* the last time step and 1 / it */
     double dist, fuel_g;
     double e[E_N];
     unsigned long intervals, n_over, n_speed, n_neutral, n_lift, n_bad;
@@ -180,17 +179,11 @@ typedef struct interval {
 /* ------------------------------------------------------------------ */
 
 /* Interval timing, mean speed, acceleration and gear. */
-static void step_motion(run *r, const cycle_row *a, const cycle_row *b,
+static void step_motion(const cycle_row *a, const cycle_row *b,
                         interval *iv)
 {
     iv->dt = b->t - a->t;
-    /* a cycle's step rarely changes: the last reciprocal, when it is the
-     * same step (exactly the same value, one division fewer) */
-    if (iv->dt != r->last_dt) {
-        r->last_dt = iv->dt;
-        r->last_inv_dt = 1 / iv->dt;
-    }
-    iv->inv_dt = r->last_inv_dt;
+    iv->inv_dt = 1 / iv->dt;
     iv->v = 0.5 * (a->v + b->v);
     iv->a = (b->v - a->v) * iv->inv_dt;
     iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
@@ -281,9 +274,8 @@ static void step_turbine(run *r, interval *iv)
     iv->t_req = g->nm_per_n * iv->rl.force;
     /* a table scaled by f carries T at the point where the unscaled one
      * carries T/f; the pump torque T_t/mu is the same */
-    tc_solve(m->tc, iv->n_t,
-             m->tc_factor == 1 ? iv->t_req : iv->t_req / m->tc_factor,
-             &r->c_tc, &iv->solved);
+    tc_solve(m->tc, iv->n_t, iv->t_req / m->tc_factor, &r->c_tc,
+             &iv->solved);
     iv->solved.t_pump *= m->tc_factor;
 }
 
@@ -454,7 +446,7 @@ static int step_report(run *r, const cycle_row *b, const interval *iv,
 static void interval_prepare(run *r, const cycle_row *a, const cycle_row *b,
                              interval *iv)
 {
-    step_motion(r, a, b, iv);
+    step_motion(a, b, iv);
     step_roadload(r->m, a, b, iv);
     step_turbine(r, iv);
 }
