@@ -273,17 +273,27 @@ static int step_speed_floor(const run *r, const cycle_row *b, interval *iv,
     return 0;
 }
 
+/* The held converter's pump torque at engine speed n (inv_n = 1/n) with
+ * the turbine at n_t (signed: < 0 against the pump), scaled by the
+ * capacity factor; its torque ratio into *mu (tc_held's point). */
+FCSIM_HOT double held_pump_nm(const model *m, double n_t, double n,
+                              double inv_n, size_t *cache, double *nu,
+                              double *mu)
+{
+    double q = n * 1e-3;
+    *nu = n_t * inv_n;
+    return tc_held_mp(m->tc, *nu, cache, mu) * q * q * m->tc_factor;
+}
+
 /* Converter held at engine speed n: pump torque and turbine torque
  * (in reversal the turbine turns against the pump: nu < 0, and its
  * torque is counted against the way the wheels turn it). */
-static void converter_held(run *r, interval *iv, double n)
+static void converter_held(run *r, interval *iv, double n, double inv_n)
 {
-    tc_point pt;
-    tc_held(r->m->tc, iv->reversal ? -iv->n_t : iv->n_t, n, &r->c_held, &pt);
-    iv->n_e = n;
-    iv->nu = pt.nu;
-    iv->t_pump = pt.t_pump * r->m->tc_factor;
-    iv->t_turb = pt.mu * iv->t_pump; /* of the scaled pump torque */
+    double mu;
+    iv->t_pump = held_pump_nm(r->m, iv->reversal ? -iv->n_t : iv->n_t, n,
+                              inv_n, &r->c_held, &iv->nu, &mu);
+    iv->t_turb = mu * iv->t_pump; /* of the scaled pump torque */
     if (iv->reversal) /* it acts with the pump, against the wheels */
         iv->t_turb = -iv->t_turb;
 }
@@ -344,12 +354,11 @@ static void step_converter(interval *iv)
     }
 }
 
-/* Work hydraulics: measured power, or lift/standby plus steering. */
+/* Work hydraulics: measured power, or lift/standby plus steering (at
+ * iv->n_e, with iv->inv_w set). */
 static void step_hydraulics(const run *r, const cycle_row *b, interval *iv)
 {
     const model *m = r->m;
-    iv->w_e = iv->n_e * UTIL_RPM_TO_RAD;
-    iv->inv_w = 1 / iv->w_e;
     iv->hyd_kw = r->has_hyd ? b->hyd_kw
                             : hyd_power_kw(&m->hyd, iv->n_e, b->lift, b->steer);
     iv->t_hyd = iv->hyd_kw * m->hyd_nm_per_kw * iv->inv_w;
@@ -369,20 +378,21 @@ static void step_auxiliaries(const run *r, interval *iv)
 static double loads_at(run *r, interval *iv, double n)
 {
     const model *m = r->m;
+    double inv_n = 1 / n;
     if (iv->mode == FCSIM_MODE_DRIVE && n == iv->solved.n_pump) {
-        iv->n_e = n;
         iv->nu = iv->solved.nu;
         iv->t_pump = iv->solved.t_pump;
         iv->t_turb = iv->t_req;
-    } else if (iv->mode == FCSIM_MODE_NEUTRAL || iv->mode == FCSIM_MODE_STOP) {
-        iv->n_e = n;
-    } else {
-        converter_held(r, iv, n);
+    } else if (iv->mode != FCSIM_MODE_NEUTRAL && iv->mode != FCSIM_MODE_STOP) {
+        converter_held(r, iv, n, inv_n);
     }
+    iv->n_e = n;
+    iv->w_e = n * UTIL_RPM_TO_RAD;
+    iv->inv_w = inv_n * (1 / UTIL_RPM_TO_RAD);
     step_hydraulics(r, iv->row, iv);
     step_auxiliaries(r, iv);
-    iv->t_inertia = engine_inertia_nm(&m->eng, r->n_prev * UTIL_RPM_TO_RAD,
-                                      iv->w_e, iv->dt);
+    iv->t_inertia = engine_inertia_inv_nm(&m->eng, r->n_prev * UTIL_RPM_TO_RAD,
+                                          iv->w_e, iv->inv_w, iv->inv_dt);
     return iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
 }
 
@@ -397,7 +407,33 @@ typedef struct trial {
     double n_t;         /* turbine speed as tc_held takes it (signed) */
     double w0;          /* the last interval's speed, rad/s */
     double lift, steer; /* row b's hydraulics inputs */
+    double l0, l1, l2, l3; /* n*(loads but the converter's), a cubic in n:
+                              pump, auxiliaries, inertia (cell_build) */
 } trial;
+
+/* n times the loads but the converter's, as a cubic in the engine speed
+ * n (rpm): the pump's torque h*kW/w with kW = p*D*n*eta_v/600000 +
+ * steer*kW_steer (or the measured kW), the auxiliaries' 1000*kW/w with
+ * the fan's cube and the charge pump's line, and the inertia torque
+ * J*w'*(n^2 - n0^2)/(2*n*dt), w' = rad/s per rpm (docs/model.md 7). */
+static void trial_cubic(const model *m, const interval *iv, int has_hyd,
+                        double n0, trial *t)
+{
+    const double c = UTIL_RPM_TO_RAD, h = m->hyd_nm_per_kw;
+    double p3 = m->aux.per_rpm * m->aux.per_rpm * m->aux.per_rpm;
+    double j = m->eng.inertia * c / (2 * iv->dt);
+    t->l0 = 1000 * m->aux.const_kw / c - j * n0 * n0;
+    t->l1 = 1000 * m->aux.tpump_kw * m->aux.per_rpm / c;
+    t->l2 = j;
+    t->l3 = 1000 * m->aux.fan_kw * p3 / c;
+    if (has_hyd) {
+        t->l0 += h * iv->row->hyd_kw / c;
+    } else {
+        double p = iv->row->lift > 0 ? m->hyd.p_lift : m->hyd.p_standby;
+        t->l1 += h * p * m->hyd.disp_cc * m->hyd.eta_v / 600000 / c;
+        t->l0 += h * iv->row->steer * m->hyd.steer_kw / c;
+    }
+}
 
 static void trial_prepare(run *r, const interval *iv, trial *t)
 {
@@ -408,6 +444,7 @@ static void trial_prepare(run *r, const interval *iv, trial *t)
     t->w0 = r->n_prev * UTIL_RPM_TO_RAD;
     t->lift = iv->row->lift;
     t->steer = iv->row->steer;
+    trial_cubic(r->m, iv, r->has_hyd, r->n_prev, t);
 }
 
 /* loads_at's sum at n, bit for bit, without side effects but the
@@ -416,16 +453,17 @@ FCSIM_HOT double trial_loads(const trial *t, double n)
 {
     const model *m = t->r->m;
     const interval *iv = t->iv;
-    double t_pump = 0, w = n * UTIL_RPM_TO_RAD, inv_w = 1 / w, hyd_kw;
+    double t_pump = 0, inv_n = 1 / n, w = n * UTIL_RPM_TO_RAD, hyd_kw, nu, mu;
+    double inv_w = inv_n * (1 / UTIL_RPM_TO_RAD);
     if (iv->mode == FCSIM_MODE_DRIVE && n == iv->solved.n_pump)
         t_pump = iv->solved.t_pump;
     else if (t->held)
-        t_pump = tc_held_pump(m->tc, t->n_t, n, &t->r->c_held) * m->tc_factor;
+        t_pump = held_pump_nm(m, t->n_t, n, inv_n, &t->r->c_held, &nu, &mu);
     hyd_kw = t->r->has_hyd ? iv->row->hyd_kw
                            : hyd_power_kw(&m->hyd, n, t->lift, t->steer);
     return t_pump + hyd_kw * m->hyd_nm_per_kw * inv_w +
            aux_power_kw(&m->aux, n) * 1000 * inv_w +
-           engine_inertia_nm(&m->eng, t->w0, w, iv->dt);
+           engine_inertia_inv_nm(&m->eng, t->w0, w, inv_w, iv->inv_dt);
 }
 
 /* Full-load surplus at trial speed n: positive while the engine can
@@ -474,6 +512,229 @@ static double balance_speed(const model *m, const interval *iv, double n0,
            UTIL_RPM_TO_RAD;
 }
 
+/* ------------------------------------------------------------------ */
+/* The engine-speed solve by cells                                      */
+/* ------------------------------------------------------------------ */
+
+/* Between the nodes of the tables it reads, every torque of the balance
+ * is a polynomial in the engine speed n or one over n: the held
+ * converter's pump torque f*mp(n_t/n)*(n/1000)^2 with mp linear in the
+ * speed ratio, the pump's and auxiliaries' torques (their powers over
+ * the shaft speed), the inertia torque J*w'(w^2 - w0^2)/(2*w*dt), and
+ * the full-load or motoring torque (linear in n between table nodes, or
+ * the FMEP law's quadratic).  So n*f(n) is a cubic there (docs/model.md
+ * section 7, "Solving the balance"); a cell is one such piece, named by
+ * the converter's and the limit curve's segments. */
+typedef struct cell {
+    double c0, c1, c2, c3; /* n*f(n) = c0 + c1 n + c2 n^2 + c3 n^3 */
+    long tc_id, lim_id;    /* the pieces (clamped ends and sides apart) */
+} cell;
+
+/* mp(nu) = alpha + beta*nu on the converter's piece holding nu, as
+ * tc_held_mp interpolates it; returns the piece's id. */
+static long cell_converter(const tc_table *tc, double nu, size_t *cache,
+                           double *alpha, double *beta)
+{
+    const double *x = tc->nu, *y = tc->mp;
+    size_t n = tc->n, j;
+    long base = 0;
+    if (nu < 0) {
+        if (tc->nrev == 0) { /* the stall row extended */
+            *alpha = tc->mp[0];
+            *beta = 0;
+            return -1;
+        }
+        x = tc->rnu;
+        y = tc->rmp;
+        n = tc->nrev;
+        base = 1L << 20;
+        j = table_find(x, n, nu, cache);
+    } else {
+        j = table_find_indexed(x, n, nu, cache, &tc->nu_index);
+    }
+    if (nu < x[j]) { /* clamped below the first node */
+        *alpha = y[0];
+        *beta = 0;
+        return -2 - base;
+    }
+    if (nu > x[j + 1]) { /* clamped above the last node */
+        *alpha = y[n - 1];
+        *beta = 0;
+        return -3 - base;
+    }
+    *beta = (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
+    *alpha = y[j] - x[j] * *beta;
+    return base + (long)j;
+}
+
+/* T(n) = y0 + s*n on the piece of curve c holding n (clamped ends flat);
+ * returns the piece's id. */
+static long cell_curve(const curve *c, double n, size_t *cache, double *y0,
+                       double *sl)
+{
+    size_t i = table_find(c->x, c->n, n, cache);
+    if (n < c->x[i]) {
+        *y0 = c->y[0];
+        *sl = 0;
+        return -2;
+    }
+    if (n > c->x[i + 1]) {
+        *y0 = c->y[c->n - 1];
+        *sl = 0;
+        return -3;
+    }
+    *sl = c->ix ? (c->y[i + 1] - c->y[i]) * c->ix[i]
+                : (c->y[i + 1] - c->y[i]) / (c->x[i + 1] - c->x[i]);
+    *y0 = c->y[i] - c->x[i] * *sl;
+    return (long)i;
+}
+
+/* The ids of the pieces cell_build would take at speed n. */
+static void cell_ids(const trial *t, int sgn, double n, long *tc_id,
+                     long *lim_id)
+{
+    const model *m = t->r->m;
+    double a, b;
+    *tc_id = t->held ? cell_converter(m->tc, t->n_t / n, &t->r->c_held, &a,
+                                      &b)
+                     : -9;
+    if (sgn < 0)
+        *lim_id = cell_curve(m->full_load, n, &t->r->c_fl, &a, &b);
+    else if (m->eng.motoring)
+        *lim_id = cell_curve(m->eng.motoring, n, &t->r->c_mot, &a, &b);
+    else
+        *lim_id = 0;
+}
+
+/* The cubic n*f(n) of the cell holding speed n; sgn = -1 for the full-load
+ * surplus (f = T_fl - loads), +1 for the torque above motoring (f =
+ * loads - T_mot). */
+static void cell_build(const trial *t, int sgn, double n, cell *ce)
+{
+    const model *m = t->r->m;
+    double l2 = t->l2, l3 = t->l3, y0, sl, a, b;
+    ce->tc_id = -9;
+    if (t->held) {
+        ce->tc_id = cell_converter(m->tc, t->n_t / n, &t->r->c_held, &a, &b);
+        l3 += m->tc_factor * a * 1e-6;
+        l2 += m->tc_factor * b * t->n_t * 1e-6;
+    }
+    if (sgn < 0) {
+        ce->lim_id = cell_curve(m->full_load, n, &t->r->c_fl, &y0, &sl);
+        ce->c0 = -t->l0;
+        ce->c1 = y0 - t->l1;
+        ce->c2 = sl - l2;
+        ce->c3 = -l3;
+    } else if (m->eng.motoring) {
+        ce->lim_id = cell_curve(m->eng.motoring, n, &t->r->c_mot, &y0, &sl);
+        ce->c0 = t->l0;
+        ce->c1 = t->l1 - y0;
+        ce->c2 = l2 - sl;
+        ce->c3 = l3;
+    } else { /* -FMEP(n)*V/(4*pi), FMEP in kPa with n in krpm */
+        double k = -1000 * m->eng.disp_m3 / (4 * 3.14159265358979323846);
+        ce->lim_id = 0;
+        ce->c0 = t->l0;
+        ce->c1 = t->l1 - k * m->eng.fmep_a;
+        ce->c2 = l2 - k * m->eng.fmep_b * 1e-3;
+        ce->c3 = l3 - k * m->eng.fmep_c * 1e-6;
+    }
+}
+
+/* Halley's method on the cell's cubic from x in (lo, hi): the root, or
+ * NAN when a step leaves the bracket or 10 steps do not settle.  It
+ * stops after a step shorter than 1e-7 of the speed: Halley's error
+ * after a step is of the order of the step cubed, far below the cubic's
+ * rounding. */
+static double cell_root(const cell *ce, double x, double lo, double hi)
+{
+    int k;
+    for (k = 0; k < 10; k++) {
+        double g = ((ce->c3 * x + ce->c2) * x + ce->c1) * x + ce->c0;
+        double d1 = (3 * ce->c3 * x + 2 * ce->c2) * x + ce->c1;
+        double d2 = 6 * ce->c3 * x + 2 * ce->c2;
+        double den = d1 * d1 - 0.5 * g * d2, dx;
+        if (!(den != 0))
+            return NAN;
+        dx = g * d1 / den;
+        x -= dx;
+        if (!(x > lo && x < hi))
+            return NAN;
+        if (fabs(dx) <= 1e-7 * x)
+            return x;
+    }
+    return NAN;
+}
+
+/* A root of f in the bracket (lo, hi) from the guess g (f's values at
+ * the ends are fa at a, fb at b): Halley's method on the cubic of the
+ * cell holding the trial, moving to the cell the root falls in (at most
+ * 4 cells); NAN when that fails.  Which side of the root it lies on is
+ * the caller's to check (with the interval's own loads). */
+static double solve_cells(trial *t, int sgn, double a, double fa, double b,
+                          double fb, double g)
+{
+    double lo = a < b ? a : b, hi = a < b ? b : a, x = g;
+    int k;
+    if (!(x > lo && x < hi))
+        x = a - fa * (b - a) / (fb - fa);
+    if (!(x > lo && x < hi))
+        x = 0.5 * (a + b);
+    for (k = 0; k < 4; k++) {
+        cell ce;
+        long tc_id, lim_id;
+        cell_build(t, sgn, x, &ce);
+        x = cell_root(&ce, x, lo, hi);
+        if (!(x == x))
+            return NAN;
+        cell_ids(t, sgn, x, &tc_id, &lim_id);
+        if (tc_id == ce.tc_id && lim_id == ce.lim_id)
+            return x;
+    }
+    return NAN;
+}
+
+/* f at the interval's engine speed x, from the loads loads_at put in iv
+ * (the sums the trial functions form, bit for bit): sgn = -1 the
+ * full-load surplus, +1 the torque above motoring. */
+static double solved_excess(run *r, interval *iv, int sgn, double x)
+{
+    double load = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
+    iv->t_max = curve_eval(r->m->full_load, x, &r->c_fl);
+    iv->t_mot = engine_motoring_nm(&r->m->eng, x, &r->c_mot);
+    iv->limits_rpm = x; /* step_engine takes both from here */
+    return sgn < 0 ? iv->t_max - load : load - iv->t_mot;
+}
+
+/* The interval's loads at the root of f in the bracket [a, b] (fa, fb
+ * of opposite signs, fb's side feasible), from the guess g: the cells'
+ * root when it lies on fb's side (or is moved there by at most 3 steps
+ * of 0.45*SPEED_TOL of the speed), else the bracketed search's
+ * (roots_guided_inline to SPEED_TOL). */
+static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
+                        int sgn, double a, double fa, double b, double fb,
+                        double g)
+{
+    run *r = t->r;
+    double lo = a < b ? a : b, hi = a < b ? b : a, x, fx;
+    int k;
+    if (fa == 0 || fb == 0) { /* iv->limits_rpm is NAN */
+        loads_at(r, iv, fa == 0 ? a : b);
+        return;
+    }
+    x = solve_cells(t, sgn, a, fa, b, fb, g);
+    for (k = 0; k < 4 && x > lo && x < hi; k++) {
+        loads_at(r, iv, x);
+        fx = solved_excess(r, iv, sgn, x);
+        if (fx == 0 || (fx > 0) == (fb > 0))
+            return;
+        x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
+    }
+    iv->limits_rpm = NAN;
+    loads_at(r, iv, roots_guided_inline(f, t, a, fa, b, fb, g, SPEED_TOL,
+                                        SPEED_ITER));
+}
+
 /* The engine speed of the interval by the torque balance (docs/model.md
  * section 7): the demanded speed when the engine's torque there lies
  * between its motoring and full-load torque; else the speed where it
@@ -496,11 +757,9 @@ static void step_engine_speed(run *r, interval *iv)
             iv->flags |= FCSIM_FLAG_OVERLOAD;
             return;
         }
-        loads_at(r, iv,
-                 roots_guided_inline(trial_surplus, &t, n_dem, f, n0, f_lo,
-                                     balance_speed(m, iv, n0, n_dem,
-                                                   t_l - iv->t_max, n0, -f_lo),
-                                     SPEED_TOL, SPEED_ITER));
+        solve_speed(trial_surplus, &t, iv, -1, n_dem, f, n0, f_lo,
+                    balance_speed(m, iv, n0, n_dem, t_l - iv->t_max, n0,
+                                  -f_lo));
         if (iv->traction && iv->n_e < iv->solved.n_pump)
             iv->flags |= FCSIM_FLAG_OVERLOAD; /* traction not delivered */
         return;
@@ -522,11 +781,8 @@ static void step_engine_speed(run *r, interval *iv)
     }
     d_hi = f_hi - engine_inertia_nm(&m->eng, n0 * UTIL_RPM_TO_RAD,
                                     hi * UTIL_RPM_TO_RAD, iv->dt);
-    loads_at(r, iv,
-             roots_guided_inline(trial_above_motoring, &t, n_dem, f, hi, f_hi,
-                                 balance_speed(m, iv, n0, n_dem,
-                                               t_l - iv->t_mot, hi, d_hi),
-                                 SPEED_TOL, SPEED_ITER));
+    solve_speed(trial_above_motoring, &t, iv, 1, n_dem, f, hi, f_hi,
+                balance_speed(m, iv, n0, n_dem, t_l - iv->t_mot, hi, d_hi));
 }
 
 /* Engine torque, limits and fuel at the interval's engine speed. */
@@ -674,7 +930,7 @@ static void step_account(run *r, const cycle_row *b, const interval *iv)
     e[E_INERTIA] += iv->t_inertia * iv->w_e * dt;
     e[E_ENGINE] += iv->t_e * iv->w_e * dt;
     r->dist += iv->v * dt;
-    r->fuel_g += iv->fuel_rate * dt / 3600;
+    r->fuel_g += iv->fuel_rate * dt * (1.0 / 3600);
     r->intervals++;
     if (iv->n_e > r->peak_rpm)
         r->peak_rpm = iv->n_e;

@@ -67,7 +67,10 @@ FCSIM_HOT double tc_held_mp(const tc_table *tc, double nu, size_t *cache,
                             double *mu)
 {
     double mp;
-    if (nu < 0) {
+    if (nu == 0) { /* stall: the first row (nu[0] = 0) exactly */
+        *mu = tc->mu[0];
+        mp = tc->mp[0];
+    } else if (nu < 0) {
         tc_reversal_point(tc, nu, cache, mu, &mp);
     } else {
         size_t j = table_find_indexed(tc->nu, tc->n, nu, cache,
@@ -89,7 +92,7 @@ FCSIM_HOT double tc_held_mp(const tc_table *tc, double nu, size_t *cache,
 static inline void tc_held(const tc_table *tc, double n_t, double n_pump,
                            size_t *cache, tc_point *out)
 {
-    double nu = n_t / n_pump, q = n_pump / 1000;
+    double nu = n_t / n_pump, q = n_pump * 1e-3;
     double mp = tc_held_mp(tc, nu, cache, &out->mu);
     out->nu = nu;
     out->n_pump = n_pump;
@@ -101,7 +104,7 @@ static inline void tc_held(const tc_table *tc, double n_t, double n_pump,
 FCSIM_HOT double tc_held_pump(const tc_table *tc, double n_t,
                               double n_pump, size_t *cache)
 {
-    double nu = n_t / n_pump, q = n_pump / 1000, mu;
+    double nu = n_t / n_pump, q = n_pump * 1e-3, mu;
     double mp = tc_held_mp(tc, nu, cache, &mu);
     return mp * q * q;
 }

@@ -24,12 +24,13 @@ typedef struct engine_params {
 FCSIM_HOT double engine_motoring_nm(const engine_params *e, double n,
                                     size_t *cache)
 {
-    double k, fmep_pa;
+    double k, fmep_kpa;
     if (e->motoring)
         return curve_eval(e->motoring, n, cache);
-    k = n / 1000;
-    fmep_pa = (e->fmep_a + e->fmep_b * k + e->fmep_c * k * k) * 1000;
-    return -fmep_pa * e->disp_m3 / (4 * 3.14159265358979323846);
+    k = n * 1e-3;
+    fmep_kpa = e->fmep_a + e->fmep_b * k + e->fmep_c * k * k;
+    /* kPa * m^3 / (4 pi) -> Nm; the constant folds to one multiplier */
+    return fmep_kpa * e->disp_m3 * (-1000 / (4 * 3.14159265358979323846));
 }
 
 /* Inertia torque (Nm) that books the kinetic-energy change of a speed
@@ -39,6 +40,15 @@ FCSIM_HOT double engine_inertia_nm(const engine_params *e, double w0,
                                    double w, double dt)
 {
     return e->inertia * (w - w0) * (w + w0) / (2 * w * dt);
+}
+
+/* The same from 1/w and 1/dt, which the interval loop has at hand: no
+ * division (the same torque to rounding). */
+FCSIM_HOT double engine_inertia_inv_nm(const engine_params *e, double w0,
+                                       double w, double inv_w,
+                                       double inv_dt)
+{
+    return e->inertia * (w - w0) * (w + w0) * inv_w * (0.5 * inv_dt);
 }
 
 /* Fuel rate (g/h) at n rpm and engine torque t: the map at t >= 0; 0 at

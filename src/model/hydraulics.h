@@ -26,9 +26,9 @@ double hyd_lift_rpm(const hyd_params *p, double lift);
 FCSIM_HOT double hyd_power_kw(const hyd_params *p, double n,
                               double lift, double steer)
 {
-    double q_pump = p->disp_cc * n * p->eta_v / 1000; /* L/min */
+    double q_pump = p->disp_cc * n * p->eta_v * 1e-3; /* L/min */
     double pressure = lift > 0 ? p->p_lift : p->p_standby;
-    return pressure * q_pump / 600 + steer * p->steer_kw;
+    return pressure * q_pump * (1.0 / 600) + steer * p->steer_kw;
 }
 
 /* Shaft torque (Nm) that pump-outlet power kw needs at w (rad/s): the
