@@ -184,6 +184,7 @@ typedef struct run {
 
 typedef struct interval {
     double dt, inv_dt, v, a;
+    int standing;           /* both speeds 0 */
     char gear;
     roadload rl;
     double n_t, w_t;        /* turbine speed rpm, rad/s */
@@ -222,6 +223,7 @@ static void step_motion(run *r, const cycle_row *a, const cycle_row *b,
     iv->dt = b->t - a->t;
     iv->inv_dt = 1 / iv->dt;
     iv->v = 0.5 * (a->v + b->v);
+    iv->standing = a->v == 0 && b->v == 0;
     iv->a = (b->v - a->v) * iv->inv_dt;
     iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
     iv->flags = 0;
@@ -708,8 +710,9 @@ static double solved_excess(run *r, interval *iv, int sgn, double x)
 
 /* The interval's loads at the root of f in the bracket [a, b] (fa, fb
  * of opposite signs, fb's side feasible), from the guess g: the cells'
- * root when it lies on fb's side (or is moved there by at most 3 steps
- * of 0.45*SPEED_TOL of the speed), else the bracketed search's
+ * root moved 0.45*SPEED_TOL of the speed towards b -- on fb's side, as
+ * the cubic's rounding is far smaller, which f itself then confirms (or
+ * one more such step, at most 4 in all) -- else the bracketed search's
  * (roots_guided_inline to SPEED_TOL). */
 static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
                         int sgn, double a, double fa, double b, double fb,
@@ -723,12 +726,14 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
         return;
     }
     x = solve_cells(t, sgn, a, fa, b, fb, g);
-    for (k = 0; k < 4 && x > lo && x < hi; k++) {
+    for (k = 0; k < 4; k++) {
+        x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
+        if (!(x > lo && x < hi))
+            break;
         loads_at(r, iv, x);
         fx = solved_excess(r, iv, sgn, x);
         if (fx == 0 || (fx > 0) == (fb > 0))
             return;
-        x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
     }
     iv->limits_rpm = NAN;
     loads_at(r, iv, roots_guided_inline(f, t, a, fa, b, fb, g, SPEED_TOL,
@@ -875,11 +880,36 @@ static void book_turbine_braking(run *r, const interval *iv, double e_wheel,
     e[E_CREEP] -= e_c;
 }
 
-/* Energy audit, counters, distance and fuel. */
+/* The engine side of the energy audit, the fuel and the counters. */
+static void account_engine(run *r, const cycle_row *b, const interval *iv,
+                           double e_pump, double e_tdel)
+{
+    double *e = r->e, dt = iv->dt;
+    e[E_CONVERTER] += e_pump - e_tdel;
+    e[E_HYD] += iv->t_hyd * iv->w_e * dt;
+    e[E_AUX] += iv->t_aux * iv->w_e * dt;
+    e[E_INERTIA] += iv->t_inertia * iv->w_e * dt;
+    e[E_ENGINE] += iv->t_e * iv->w_e * dt;
+    r->fuel_g += iv->fuel_rate * dt * (1.0 / 3600);
+    r->intervals++;
+    if (iv->n_e > r->peak_rpm)
+        r->peak_rpm = iv->n_e;
+    if (iv->flags) /* most intervals have none */
+        count_flags(r, b, iv->flags);
+}
+
+/* Energy audit, counters, distance and fuel.  A standing interval (both
+ * speeds 0) has no wheel energies, no turbine work and no distance: what
+ * the general case adds for it is zeros, so it books the engine side
+ * only (the same sums). */
 static void step_account(run *r, const cycle_row *b, const interval *iv)
 {
     const roadload *rl = &iv->rl;
     double *e = r->e, dt = iv->dt;
+    if (iv->standing) {
+        account_engine(r, b, iv, iv->t_pump * iv->w_e * dt, 0);
+        return;
+    }
     double e_wheel = rl->e_roll + rl->e_aero + rl->e_grade + rl->e_tow +
                      rl->e_kin;
     double e_pump = iv->t_pump * iv->w_e * dt;
@@ -924,18 +954,8 @@ static void step_account(run *r, const cycle_row *b, const interval *iv)
             e[E_DRIVELINE] += (e_treq - e_wheel) * share;
         e[E_CREEP] += e_tdel - e_treq * share;
     }
-    e[E_CONVERTER] += e_pump - e_tdel;
-    e[E_HYD] += iv->t_hyd * iv->w_e * dt;
-    e[E_AUX] += iv->t_aux * iv->w_e * dt;
-    e[E_INERTIA] += iv->t_inertia * iv->w_e * dt;
-    e[E_ENGINE] += iv->t_e * iv->w_e * dt;
     r->dist += iv->v * dt;
-    r->fuel_g += iv->fuel_rate * dt * (1.0 / 3600);
-    r->intervals++;
-    if (iv->n_e > r->peak_rpm)
-        r->peak_rpm = iv->n_e;
-    if (iv->flags) /* most intervals have none */
-        count_flags(r, b, iv->flags);
+    account_engine(r, b, iv, e_pump, e_tdel);
 }
 
 /* Hand the pending steps to the caller, in order; 0, or -1 when it
