@@ -490,30 +490,6 @@ FCSIM_HOT double trial_above_motoring(void *ctx, double n)
 #define SPEED_TOL 1e-12 /* relative width of the engine-speed bracket */
 #define SPEED_ITER 100  /* evaluations at most (about 5 from the guess) */
 
-/* The closed form of docs/model.md v2.2 with the excess torque
- * D = T_L - T_limit (Nm, > 0 decelerates) linear in the speed through
- * its values da at na and db at nb (rpm): the speed, rpm, at which the
- * inertia torque of the step from n0 balances it; D frozen at db when
- * the line would not give one root; NAN without inertia. */
-static double balance_speed(const model *m, const interval *iv, double n0,
-                            double na, double da, double nb, double db)
-{
-    double k = m->eng.inertia / iv->dt, w0 = n0 * UTIL_RPM_TO_RAD;
-    double wa = na * UTIL_RPM_TO_RAD, wb = nb * UTIL_RPM_TO_RAD;
-    double sl = wb != wa ? (db - da) / (wb - wa) : 0, al, q;
-    if (!(k > 0) || !(w0 > 0))
-        return NAN;
-    if (!(0.5 * k + sl > 0)) { /* the frozen form */
-        sl = 0;
-        al = db;
-    } else {
-        al = db - sl * wb;
-    }
-    q = sqrt(al * al + 2 * (0.5 * k + sl) * k * w0 * w0);
-    return (al > 0 ? k * w0 * w0 / (al + q) : (q - al) / (k + 2 * sl)) /
-           UTIL_RPM_TO_RAD;
-}
-
 /* ------------------------------------------------------------------ */
 /* The engine-speed solve by cells                                      */
 /* ------------------------------------------------------------------ */
@@ -668,18 +644,17 @@ static double cell_root(const cell *ce, double x, double lo, double hi)
     return NAN;
 }
 
-/* A root of f in the bracket (lo, hi) from the guess g (f's values at
- * the ends are fa at a, fb at b): Halley's method on the cubic of the
+/* A root of f in the bracket [a, b] (fa = f(a), fb = f(b) of opposite
+ * signs) from the secant's point: Halley's method on the cubic of the
  * cell holding the trial, moving to the cell the root falls in (at most
  * 4 cells); NAN when that fails.  Which side of the root it lies on is
  * the caller's to check (with the interval's own loads). */
 static double solve_cells(trial *t, int sgn, double a, double fa, double b,
-                          double fb, double g)
+                          double fb)
 {
-    double lo = a < b ? a : b, hi = a < b ? b : a, x = g;
+    double lo = a < b ? a : b, hi = a < b ? b : a;
+    double x = a - fa * (b - a) / (fb - fa); /* the secant's */
     int k;
-    if (!(x > lo && x < hi))
-        x = a - fa * (b - a) / (fb - fa);
     if (!(x > lo && x < hi))
         x = 0.5 * (a + b);
     for (k = 0; k < 4; k++) {
@@ -709,14 +684,13 @@ static double solved_excess(run *r, interval *iv, int sgn, double x)
 }
 
 /* The interval's loads at the root of f in the bracket [a, b] (fa, fb
- * of opposite signs, fb's side feasible), from the guess g: the cells'
+ * of opposite signs, fb's side feasible): the cells'
  * root moved 0.45*SPEED_TOL of the speed towards b -- on fb's side, as
  * the cubic's rounding is far smaller, which f itself then confirms (or
  * one more such step, at most 4 in all) -- else the bracketed search's
  * (roots_guided_inline to SPEED_TOL). */
 static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
-                        int sgn, double a, double fa, double b, double fb,
-                        double g)
+                        int sgn, double a, double fa, double b, double fb)
 {
     run *r = t->r;
     double lo = a < b ? a : b, hi = a < b ? b : a, x, fx;
@@ -725,7 +699,7 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
         loads_at(r, iv, fa == 0 ? a : b);
         return;
     }
-    x = solve_cells(t, sgn, a, fa, b, fb, g);
+    x = solve_cells(t, sgn, a, fa, b, fb);
     for (k = 0; k < 4; k++) {
         x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
         if (!(x > lo && x < hi))
@@ -736,7 +710,7 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
             return;
     }
     iv->limits_rpm = NAN;
-    loads_at(r, iv, roots_guided_inline(f, t, a, fa, b, fb, g, SPEED_TOL,
+    loads_at(r, iv, roots_guided_inline(f, t, a, fa, b, fb, NAN, SPEED_TOL,
                                         SPEED_ITER));
 }
 
@@ -747,10 +721,9 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
 static void step_engine_speed(run *r, interval *iv)
 {
     const model *m = r->m;
-    double n_dem = iv->n_e, n0 = r->n_prev, hi, f, f_lo, f_hi, t_l, d_hi;
+    double n_dem = iv->n_e, n0 = r->n_prev, hi, f, f_lo, f_hi;
     double load = loads_at(r, iv, n_dem); /* the demand, evaluated once */
     trial t;
-    t_l = load - iv->t_inertia; /* the loads without the inertia torque */
     iv->limits_rpm = NAN; /* t_max and t_mot not yet known at n_e */
     iv->t_max = curve_eval(m->full_load, n_dem, &r->c_fl);
     f = iv->t_max - load;
@@ -762,9 +735,7 @@ static void step_engine_speed(run *r, interval *iv)
             iv->flags |= FCSIM_FLAG_OVERLOAD;
             return;
         }
-        solve_speed(trial_surplus, &t, iv, -1, n_dem, f, n0, f_lo,
-                    balance_speed(m, iv, n0, n_dem, t_l - iv->t_max, n0,
-                                  -f_lo));
+        solve_speed(trial_surplus, &t, iv, -1, n_dem, f, n0, f_lo);
         if (iv->traction && iv->n_e < iv->solved.n_pump)
             iv->flags |= FCSIM_FLAG_OVERLOAD; /* traction not delivered */
         return;
@@ -784,10 +755,7 @@ static void step_engine_speed(run *r, interval *iv)
         iv->flags |= FCSIM_FLAG_OVERLOAD;
         return;
     }
-    d_hi = f_hi - engine_inertia_nm(&m->eng, n0 * UTIL_RPM_TO_RAD,
-                                    hi * UTIL_RPM_TO_RAD, iv->dt);
-    solve_speed(trial_above_motoring, &t, iv, 1, n_dem, f, hi, f_hi,
-                balance_speed(m, iv, n0, n_dem, t_l - iv->t_mot, hi, d_hi));
+    solve_speed(trial_above_motoring, &t, iv, 1, n_dem, f, hi, f_hi);
 }
 
 /* Engine torque, limits and fuel at the interval's engine speed. */

@@ -35,15 +35,8 @@ FCSIM_HOT double engine_motoring_nm(const engine_params *e, double n,
 
 /* Inertia torque (Nm) that books the kinetic-energy change of a speed
  * step from w0 to w (rad/s, w > 0) over dt at the interval's speed w:
- * T*w*dt = J(w^2 - w0^2)/2, so the work telescopes over a run. */
-FCSIM_HOT double engine_inertia_nm(const engine_params *e, double w0,
-                                   double w, double dt)
-{
-    return e->inertia * (w - w0) * (w + w0) / (2 * w * dt);
-}
-
-/* The same from 1/w and 1/dt, which the interval loop has at hand: no
- * division (the same torque to rounding). */
+ * T*w*dt = J(w^2 - w0^2)/2, so the work telescopes over a run.  Taken
+ * with 1/w and 1/dt, which the interval loop has at hand. */
 FCSIM_HOT double engine_inertia_inv_nm(const engine_params *e, double w0,
                                        double w, double inv_w,
                                        double inv_dt)
