@@ -47,6 +47,7 @@ typedef struct model {
     aux_params aux;
     const tc_table *tc;
     double tc_factor;   /* capacity factor applied to mp1000 */
+    double inv_tc_factor;
     double nu_couple;   /* coupling speed ratio: mp = 0 there */
     const curve *full_load;
     engine_params eng;
@@ -127,6 +128,7 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
     m->aux.const_kw = p->auxiliaries_alternator_kw + p->auxiliaries_other_kw;
     m->tc = &p->converter_table->u.tc;
     m->tc_factor = p->converter_capacity_factor;
+    m->inv_tc_factor = 1 / m->tc_factor;
     m->nu_couple = m->tc->nu_hi[m->tc->nseg - 1];
     m->full_load = &p->engine_full_load->u.fl.torque;
     m->idle_rpm = p->engine_idle_rpm;
@@ -320,7 +322,7 @@ static void step_turbine(run *r, interval *iv)
     iv->t_req = g->nm_per_n * iv->rl.force;
     /* a table scaled by f carries T at the point where the unscaled one
      * carries T/f; the pump torque T_t/mu is the same */
-    tc_solve(m->tc, iv->n_t, iv->t_req / m->tc_factor, &r->c_tc,
+    tc_solve(m->tc, iv->n_t, iv->t_req * m->inv_tc_factor, &r->c_tc,
              &iv->solved);
     iv->solved.t_pump *= m->tc_factor;
 }
@@ -540,7 +542,8 @@ static long cell_converter(const tc_table *tc, double nu, size_t *cache,
         *beta = 0;
         return -3 - base;
     }
-    *beta = (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
+    *beta = base == 0 ? (y[j + 1] - y[j]) * tc->nu_iw[j]
+                      : (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
     *alpha = y[j] - x[j] * *beta;
     return base + (long)j;
 }
@@ -638,7 +641,7 @@ static double cell_root(const cell *ce, double x, double lo, double hi)
         x -= dx;
         if (!(x > lo && x < hi))
             return NAN;
-        if (fabs(dx) <= 1e-7 * x)
+        if (fabs(dx) <= 1e-6 * x)
             return x;
     }
     return NAN;

@@ -23,6 +23,7 @@ void tc_free(tc_table *tc)
     free(tc->rnu);
     free(tc->rmu);
     free(tc->rmp);
+    free(tc->nu_iw);
     table_index_free(&tc->nu_index);
     memset(tc, 0, sizeof *tc);
 }
@@ -199,7 +200,9 @@ static int prepare(tc_table *tc, const csvtab *t, fcsim_error *err)
     for (j = 0; j < z; j++)
         if (prepare_segment(tc, j, t, err) < 0)
             return -1;
-    if (table_index_build(&tc->nu_index, tc->nu, tc->n, 4096) < 0) {
+    tc->nu_iw = table_inverse_widths(tc->nu, tc->n);
+    if (!tc->nu_iw ||
+        table_index_build(&tc->nu_index, tc->nu, tc->n, 4096) < 0) {
         err_nomem(err, t->path);
         return -1;
     }
@@ -283,7 +286,7 @@ void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
     /* Unknown w = nu/s = 1000/n_pump with s = n_t/1000: then
      * mu*mp = t_t*w^2 gives (c2 s^2 - t_t) w^2 + c1 s w + c0 = 0,
      * which stays finite as n_t -> 0. */
-    double s = n_t / 1000, inv_s = 1000 / n_t;
+    double s = n_t * 1e-3, inv_s = 1000 / n_t;
     double k = t_t * inv_s * inv_s; /* may overflow to +inf: segment 0 */
     size_t j = table_find(tc->neg_g, tc->nseg + 1, -k, cache);
     double w, nu, mu;

@@ -32,6 +32,7 @@ typedef struct tc_table {
     double *rnu, *rmu, *rmp;
     table_index nu_index; /* over nu[0..n): the held converter's lookups
                              jump with the engine-speed solve */
+    double *nu_iw;     /* 1/(nu[j+1] - nu[j]), j < n - 1 */
 } tc_table;
 
 /* Load and validate a converter CSV (speed_ratio, torque_ratio,
@@ -75,7 +76,7 @@ FCSIM_HOT double tc_held_mp(const tc_table *tc, double nu, size_t *cache,
     } else {
         size_t j = table_find_indexed(tc->nu, tc->n, nu, cache,
                                       &tc->nu_index);
-        double t = (nu - tc->nu[j]) / (tc->nu[j + 1] - tc->nu[j]);
+        double t = (nu - tc->nu[j]) * tc->nu_iw[j];
         if (t < 0)
             t = 0;
         if (t > 1)

@@ -19,13 +19,15 @@ near "$got" "$want" 1e-3 || fail "driveline_loss $got kJ, want $want"
 # drag.csv: the converter's overrun drag exceeds the braking the cycle
 # asks for: the surplus is unmet traction and braking the cycle did not ask
 # for, the intervals are flagged plugging, the friction brakes (brake +
-# creep) stay >= 0 (they were -114 kJ), and the driveline heat is as above
+# creep) stay >= 0 (they were -114 kJ; to rounding: they are the difference
+# of two sums of some 100 kJ, so -1e-9 kJ is allowed), and the driveline
+# heat is as above
 run drag.csv "$V" --format json -o steps2.csv
 exit_is 0
 j() { sed -n "s/^ *\"$1\": \([^,]*\),\{0,1\}$/\1/p" .out | head -n 1; }
 counted
 awk -v p="$(j plugging_steps)" -v u="$(j unmet_traction)" -v f="$(j friction_brakes)" \
-    'BEGIN { exit !(p > 0 && u > 0 && f >= 0) }' ||
+    'BEGIN { exit !(p > 0 && u > 0 && f >= -1e-9) }' ||
     fail "plugging $(j plugging_steps), unmet $(j unmet_traction), friction brakes $(j friction_brakes)"
 want=$(awk -F, '/^#/ { next } !h++ { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { t = $(c["turbine_torque_nm"]); n = $(c["turbine_rpm"]); if (t < 0) s += -t * n * 3.14159265358979 / 30 * 1 }
