@@ -155,6 +155,17 @@ enum {
     E_REVERSAL, E_N
 };
 
+/* The engine side of a standing interval at a steady speed: what the
+ * next one takes over when its inputs are the same (step_standing_repeat). */
+typedef struct standing_state {
+    int valid;
+    fcsim_mode mode;
+    unsigned flags;
+    double n_e, lift, steer, hyd_in;   /* the inputs */
+    double nu, t_pump, t_turb, hyd_kw, t_hyd, aux_kw, t_aux, t_inertia;
+    double t_e, t_max, t_mot, fuel_rate, w_e, inv_w; /* the results */
+} standing_state;
+
 /* Steps are handed to the caller in batches of this many, so that the
  * intervals are simulated back to back: a callback after each interval
  * (formatting a CSV row, say) would leave no room to overlap one
@@ -178,6 +189,8 @@ typedef struct run {
     double t0;
     fcsim_step_fn on_step;
     void *user;
+    standing_state last;          /* the last standing interval's engine
+                                     side (step_standing_repeat) */
     size_t batch;                 /* rows read, and steps handed, at once */
     size_t npend;                 /* steps not yet handed to on_step */
     fcsim_step pend[RUN_BATCH];
@@ -786,6 +799,80 @@ static void step_engine(run *r, interval *iv)
     r->n_prev = iv->n_e;
 }
 
+/* The inputs of the engine side of standing interval iv, compared with
+ * those st was taken at: the same mode, speed (the demand, which is also
+ * the last interval's speed: no inertia torque), lift, steer and measured
+ * hydraulic power, bit for bit, give the same results bit for bit (the
+ * time step enters only through the inertia torque, 0 here). */
+static int standing_same(const run *r, const cycle_row *b,
+                         const interval *iv, const standing_state *st)
+{
+    return st->valid && iv->standing && iv->mode == st->mode &&
+           iv->n_e == st->n_e && r->n_prev == st->n_e &&
+           b->lift == st->lift && b->steer == st->steer &&
+           (!r->has_hyd || b->hyd_kw == st->hyd_in);
+}
+
+/* A standing interval whose engine-side inputs repeat the last standing
+ * interval's takes its results (1), else 0: idling and lifting at a
+ * standstill are half of a VDI 2198 cycle. */
+static int step_standing_repeat(run *r, const cycle_row *b, interval *iv)
+{
+    const standing_state *st = &r->last;
+    if (!standing_same(r, b, iv, st))
+        return 0;
+    iv->nu = st->nu;
+    iv->t_pump = st->t_pump;
+    iv->t_turb = st->t_turb;
+    iv->hyd_kw = st->hyd_kw;
+    iv->t_hyd = st->t_hyd;
+    iv->aux_kw = st->aux_kw;
+    iv->t_aux = st->t_aux;
+    iv->t_inertia = st->t_inertia;
+    iv->t_e = st->t_e;
+    iv->t_max = st->t_max;
+    iv->t_mot = st->t_mot;
+    iv->limits_rpm = st->n_e;
+    iv->fuel_rate = st->fuel_rate;
+    iv->w_e = st->w_e;
+    iv->inv_w = st->inv_w;
+    iv->flags |= st->flags;
+    return 1;
+}
+
+/* Keep a standing interval's engine side for the next when it ran at a
+ * steady speed (n0: the speed of the interval before; no inertia
+ * torque), else forget the last one. */
+static void standing_keep(run *r, const cycle_row *b, const interval *iv,
+                          double n0)
+{
+    standing_state *st = &r->last;
+    st->valid = iv->standing && iv->n_e == n0;
+    if (!st->valid)
+        return;
+    st->mode = iv->mode;
+    st->flags = iv->flags & (FCSIM_FLAG_OVERLOAD | FCSIM_FLAG_OVERSPEED |
+                             FCSIM_FLAG_MAP_EXTRAPOLATED | FCSIM_FLAG_LIFT);
+    st->n_e = iv->n_e;
+    st->lift = b->lift;
+    st->steer = b->steer;
+    st->hyd_in = b->hyd_kw;
+    st->nu = iv->nu;
+    st->t_pump = iv->t_pump;
+    st->t_turb = iv->t_turb;
+    st->hyd_kw = iv->hyd_kw;
+    st->t_hyd = iv->t_hyd;
+    st->aux_kw = iv->aux_kw;
+    st->t_aux = iv->t_aux;
+    st->t_inertia = iv->t_inertia;
+    st->t_e = iv->t_e;
+    st->t_max = iv->t_max;
+    st->t_mot = iv->t_mot;
+    st->fuel_rate = iv->fuel_rate;
+    st->w_e = iv->w_e;
+    st->inv_w = iv->inv_w;
+}
+
 /* Reversal at the wheels, or overrun (the turbine absorbing work): the
  * turbine energy the truck supplies, through the driveline (1/eff), is
  * the converter's braking; flagged when it exceeds the braking the cycle
@@ -1004,10 +1091,14 @@ static int interval_finish(run *r, const cycle_row *b, interval *iv,
     step_converter(iv);
     iv->row = b;
     iv->r = r;
-    step_engine_speed(r, iv);
-    if (iv->lift_need > iv->n_e) /* the pump cannot deliver the lift flow */
-        iv->flags |= FCSIM_FLAG_LIFT;
-    step_engine(r, iv);
+    if (!step_standing_repeat(r, b, iv)) {
+        double n0 = r->n_prev;
+        step_engine_speed(r, iv);
+        if (iv->lift_need > iv->n_e) /* the pump cannot deliver the flow */
+            iv->flags |= FCSIM_FLAG_LIFT;
+        step_engine(r, iv);
+        standing_keep(r, b, iv, n0);
+    }
     step_plugging(r, iv);
     step_account(r, b, iv);
     return step_report(r, b, iv, err);
