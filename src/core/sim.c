@@ -54,6 +54,10 @@ typedef struct model {
     grid fuel;          /* g/h over rpm x Nm (fuelmap_run_grid's) */
     double idle_rpm, max_rpm;
     double relief_bar;  /* relief valve, bar (HUGE_VAL: none given) */
+    double cub_aux0, cub_aux1, cub_aux3; /* n*T_aux = aux0 + aux1 n + aux3 n^3 */
+    double cub_lift, cub_standby; /* n*T_hyd per rpm: lifting, standby */
+    double cub_steer, cub_hyd;    /* per unit steer; per measured kW */
+    double cub_j;                 /* J*w'/2: n*T_in = cub_j/dt (n^2 - n0^2) */
     double density, lhv;
 } model;
 
@@ -77,6 +81,26 @@ static void engine_prepare(const params *p, model *m)
 static void model_free(model *m)
 {
     grid_free(&m->fuel);
+}
+
+/* The constants of the engine-speed solve's cubics (trial_cubic): n
+ * times the pump's torque h*kW/w with kW = p*D*n*eta_v/600000 +
+ * steer*kW_steer (or the measured kW), n times the auxiliaries'
+ * 1000*kW/w with the fan's cube and the charge pump's line, n times the
+ * inertia torque J*w'*(n^2 - n0^2)/(2*n*dt); w' = rad/s per rpm
+ * (docs/model.md 7). */
+static void cubic_prepare(model *m)
+{
+    const double c = UTIL_RPM_TO_RAD, h = m->hyd_nm_per_kw;
+    double per = m->aux.per_rpm, q = m->hyd.disp_cc * m->hyd.eta_v / 600000;
+    m->cub_aux0 = 1000 * m->aux.const_kw / c;
+    m->cub_aux1 = 1000 * m->aux.tpump_kw * per / c;
+    m->cub_aux3 = 1000 * m->aux.fan_kw * per * per * per / c;
+    m->cub_lift = h * m->hyd.p_lift * q / c;
+    m->cub_standby = h * m->hyd.p_standby * q / c;
+    m->cub_steer = h * m->hyd.steer_kw / c;
+    m->cub_hyd = h / c;
+    m->cub_j = m->eng.inertia * c / 2;
 }
 
 /* Build the model from a checked vehicle; FCSIM_OK or an error. */
@@ -141,6 +165,7 @@ static fcsim_status model_prepare(const fcsim_vehicle *v, model *m,
                          p->engine_idle_fuel_g_per_h, &m->fuel) < 0)
         return err_nomem(err, p->engine_fuel_map->path);
     engine_prepare(p, m);
+    cubic_prepare(m);
     return FCSIM_OK;
 }
 
@@ -429,26 +454,20 @@ typedef struct trial {
 } trial;
 
 /* n times the loads but the converter's, as a cubic in the engine speed
- * n (rpm): the pump's torque h*kW/w with kW = p*D*n*eta_v/600000 +
- * steer*kW_steer (or the measured kW), the auxiliaries' 1000*kW/w with
- * the fan's cube and the charge pump's line, and the inertia torque
- * J*w'*(n^2 - n0^2)/(2*n*dt), w' = rad/s per rpm (docs/model.md 7). */
+ * n (rpm), from cubic_prepare's constants. */
 static void trial_cubic(const model *m, const interval *iv, int has_hyd,
                         double n0, trial *t)
 {
-    const double c = UTIL_RPM_TO_RAD, h = m->hyd_nm_per_kw;
-    double p3 = m->aux.per_rpm * m->aux.per_rpm * m->aux.per_rpm;
-    double j = m->eng.inertia * c / (2 * iv->dt);
-    t->l0 = 1000 * m->aux.const_kw / c - j * n0 * n0;
-    t->l1 = 1000 * m->aux.tpump_kw * m->aux.per_rpm / c;
+    double j = m->cub_j * iv->inv_dt;
+    t->l0 = m->cub_aux0 - j * n0 * n0;
+    t->l1 = m->cub_aux1;
     t->l2 = j;
-    t->l3 = 1000 * m->aux.fan_kw * p3 / c;
+    t->l3 = m->cub_aux3;
     if (has_hyd) {
-        t->l0 += h * iv->row->hyd_kw / c;
+        t->l0 += m->cub_hyd * iv->row->hyd_kw;
     } else {
-        double p = iv->row->lift > 0 ? m->hyd.p_lift : m->hyd.p_standby;
-        t->l1 += h * p * m->hyd.disp_cc * m->hyd.eta_v / 600000 / c;
-        t->l0 += h * iv->row->steer * m->hyd.steer_kw / c;
+        t->l1 += iv->row->lift > 0 ? m->cub_lift : m->cub_standby;
+        t->l0 += m->cub_steer * iv->row->steer;
     }
 }
 
