@@ -1130,9 +1130,15 @@ static int interval_finish(run *r, const cycle_row *b, interval *iv,
 typedef int (*next_row_fn)(void *ctx, cycle_row *row, fcsim_error *err);
 
 /* Where a run's rows come from. */
+typedef struct mem_src {
+    const fcsim_cycle *c;
+    size_t i;
+} mem_src;
+
 typedef struct row_source {
     next_row_fn next;
     void *ctx;
+    mem_src *mem;       /* a loaded cycle (ctx too), or NULL */
     const char *name;   /* for messages */
     int has_hyd;        /* the cycle has a hyd_kw column */
     size_t batch;       /* RUN_BATCH, or 1 for a pipe: its rows are used
@@ -1184,6 +1190,26 @@ static void summarize(const run *r, double t_end, fcsim_summary *s)
     e->reversal = r->e[E_REVERSAL] / 1000;
 }
 
+/* Up to max rows into out; their number, with *got 1 when more may
+ * follow, 0 at the end, -1 on an error (err filled).  A loaded cycle's
+ * rows are copied as one block. */
+static size_t read_rows(const row_source *src, cycle_row *out, size_t max,
+                        int *got, fcsim_error *err)
+{
+    size_t n = 0;
+    if (src->mem) {
+        mem_src *s = src->mem;
+        n = s->c->n - s->i < max ? s->c->n - s->i : max;
+        memcpy(out, &s->c->rows[s->i], n * sizeof *out);
+        s->i += n;
+        *got = n == max;
+        return n;
+    }
+    while (n < max && (*got = src->next(src->ctx, &out[n], err)) > 0)
+        n++;
+    return n;
+}
+
 static fcsim_status run_rows(const model *m, const row_source *src,
                              fcsim_step_fn on_step, void *user,
                              fcsim_summary *summary, fcsim_error *err)
@@ -1210,9 +1236,7 @@ static fcsim_status run_rows(const model *m, const row_source *src,
      * error while reading comes after the intervals before it, as it
      * would one row at a time */
     while (got > 0) {
-        for (n = 0;
-             n < r.batch && (got = src->next(src->ctx, &row[n + 1], err)) > 0;)
-            n++;
+        n = read_rows(src, &row[1], r.batch, &got, err);
         for (i = 0; i < n; i++)
             interval_prepare(&r, &row[i], &row[i + 1], &iv[i]);
         for (i = 0; i < n; i++)
@@ -1236,11 +1260,6 @@ static fcsim_status run_rows(const model *m, const row_source *src,
         summarize(&r, row[0].t, summary);
     return got == 0 && r.intervals > 0 ? FCSIM_OK : err->status;
 }
-
-typedef struct mem_src {
-    const fcsim_cycle *c;
-    size_t i;
-} mem_src;
 
 static int next_mem(void *ctx, cycle_row *row, fcsim_error *err)
 {
@@ -1294,6 +1313,7 @@ fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
     mem.i = 0;
     src.next = next_mem;
     src.ctx = &mem;
+    src.mem = &mem;
     src.name = c->name;
     src.has_hyd = c->has_hyd;
     src.batch = RUN_BATCH;
@@ -1322,6 +1342,7 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
     if (st == FCSIM_OK) {
         rowpipe *pipe = worth_a_thread(&rd) ? rowpipe_start(&rd) : NULL;
         row_source src;
+        src.mem = NULL;
         src.next = pipe ? rowpipe_next : next_file;
         src.ctx = pipe ? (void *)pipe : (void *)&rd;
         src.name = path;
