@@ -656,14 +656,15 @@ static void cell_build(const trial *t, int sgn, double n, cell *ce)
 
 /* Halley's method on the cell's cubic from x in (lo, hi): the root, or
  * NAN when a step leaves the bracket or 10 steps do not settle.  It
- * stops after a step shorter than 1e-7 of the speed: Halley's error
+ * stops after a step shorter than 1e-6 of the speed: Halley's error
  * after a step is of the order of the step cubed, far below the cubic's
- * rounding. */
+ * rounding.  The cubic is evaluated in Estrin's form (two short chains,
+ * not one long one: the loop is latency-bound). */
 static double cell_root(const cell *ce, double x, double lo, double hi)
 {
     int k;
     for (k = 0; k < 10; k++) {
-        double g = ((ce->c3 * x + ce->c2) * x + ce->c1) * x + ce->c0;
+        double g = (ce->c3 * x + ce->c2) * (x * x) + (ce->c1 * x + ce->c0);
         double d1 = (3 * ce->c3 * x + 2 * ce->c2) * x + ce->c1;
         double d2 = 6 * ce->c3 * x + 2 * ce->c2;
         double den = d1 * d1 - 0.5 * g * d2, dx;

@@ -261,7 +261,10 @@ fail:
  * positive at lo and not positive at hi: the larger root when a < 0
  * (concave), the smaller when a > 0, -c/b when a = 0; computed with the
  * cancellation-free pair q = -(b + sign(b) sqrt(disc))/2, {q/a, c/q}, and
- * clamped to [lo, hi] against rounding. */
+ * clamped to [lo, hi] against rounding.  With disc > 0, q/a - c/q =
+ * (disc + |b| sqrt(disc))/(2 a q) has the sign of a*q, so the root wanted
+ * is q/a when q < 0 and c/q when q > 0, whatever the sign of a: one
+ * division, not two. */
 static double quadratic_root(double a, double b, double c, double lo,
                              double hi)
 {
@@ -270,6 +273,8 @@ static double quadratic_root(double a, double b, double c, double lo,
     double r;
     if (a == 0) {
         r = b != 0 ? -c / b : lo;
+    } else if (disc > 0 && q != 0) {
+        r = q < 0 ? q / a : c / q;
     } else {
         double x1 = q / a, x2 = q != 0 ? c / q : x1;
         double big = x1 > x2 ? x1 : x2, small = x1 > x2 ? x2 : x1;
