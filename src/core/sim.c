@@ -3,8 +3,9 @@
  * Rows are taken a batch at a time (RUN_BATCH intervals; one for a pipe),
  * and each batch is simulated in two halves:
  *   1. for every interval of the batch, what depends on its two rows only
- *      (interval_prepare): motion -> road load -> turbine speed and, for
- *      traction, the converter point that carries the torque;
+ *      (interval_prepare): motion -> road load -> turbine speed; then, for
+ *      the traction intervals, the converter points that carry their
+ *      torques, solved as one batch (step_drive_points);
  *   2. then, interval by interval in order, what depends on the engine
  *      speed of the interval before (interval_finish): speed floor (idle,
  *      lift flow, rate limits) -> converter mode (drive, creep, brake,
@@ -196,6 +197,7 @@ typedef struct standing_state {
  * (formatting a CSV row, say) would leave no room to overlap one
  * interval's latency-bound arithmetic with the next one's. */
 #define RUN_BATCH 64
+_Static_assert(RUN_BATCH <= TC_BATCH, "a batch of drive points fits tc_solve_batch");
 
 typedef struct run {
     const model *m;
@@ -340,9 +342,9 @@ static void converter_held(run *r, interval *iv, double n, double inv_n)
         iv->t_turb = -iv->t_turb;
 }
 
-/* Turbine speed and torque, and for traction the converter point that
- * carries the torque -- what depends on the cycle only, not on the
- * engine speed of the interval before. */
+/* Turbine speed and torque, and whether the interval asks for traction
+ * (its converter point comes from step_drive_points) -- what depends on
+ * the cycle only, not on the engine speed of the interval before. */
 static void step_turbine(run *r, interval *iv)
 {
     const model *m = r->m;
@@ -358,11 +360,29 @@ static void step_turbine(run *r, interval *iv)
         return;
     iv->traction = 1;
     iv->t_req = g->nm_per_n * iv->rl.force;
-    /* a table scaled by f carries T at the point where the unscaled one
-     * carries T/f; the pump torque T_t/mu is the same */
-    tc_solve(m->tc, iv->n_t, iv->t_req * m->inv_tc_factor, &r->c_tc,
-             &iv->solved);
-    iv->solved.t_pump *= m->tc_factor;
+}
+
+/* The converter points that carry the traction intervals' torques
+ * (iv[0..n)), solved as one batch.  A table scaled by f carries T at
+ * the point where the unscaled one carries T/f; the pump torque T_t/mu
+ * is the same. */
+static void step_drive_points(run *r, interval *iv, size_t n)
+{
+    const model *m = r->m;
+    double n_t[RUN_BATCH], t_t[RUN_BATCH];
+    tc_point pt[RUN_BATCH];
+    size_t idx[RUN_BATCH], k = 0, i;
+    for (i = 0; i < n; i++)
+        if (iv[i].traction) {
+            idx[k] = i;
+            n_t[k] = iv[i].n_t;
+            t_t[k++] = iv[i].t_req * m->inv_tc_factor;
+        }
+    tc_solve_batch(m->tc, k, n_t, t_t, &r->c_tc, pt);
+    for (i = 0; i < k; i++) {
+        iv[idx[i]].solved = pt[i];
+        iv[idx[i]].solved.t_pump *= m->tc_factor;
+    }
 }
 
 /* The interval's mode and demanded engine speed, and the converter's
@@ -1240,6 +1260,7 @@ static fcsim_status run_rows(const model *m, const row_source *src,
         n = read_rows(src, &row[1], r.batch, &got, err);
         for (i = 0; i < n; i++)
             interval_prepare(&r, &row[i], &row[i + 1], &iv[i]);
+        step_drive_points(&r, iv, n);
         for (i = 0; i < n; i++)
             if (interval_finish(&r, &row[i + 1], &iv[i], err) < 0) {
                 got = -1;

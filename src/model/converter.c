@@ -285,21 +285,21 @@ static double quadratic_root(double a, double b, double c, double lo,
     return r > hi ? hi : r;
 }
 
-void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
-              tc_point *out)
+/* The segment whose closed form carries t_t at turbine speed n_t (s =
+ * n_t/1000, inv_s = 1/s). */
+static size_t solve_segment(const tc_table *tc, double t_t, double inv_s,
+                            size_t *cache)
 {
-    /* Unknown w = nu/s = 1000/n_pump with s = n_t/1000: then
-     * mu*mp = t_t*w^2 gives (c2 s^2 - t_t) w^2 + c1 s w + c0 = 0,
-     * which stays finite as n_t -> 0. */
-    double s = n_t * 1e-3, inv_s = 1000 / n_t;
     double k = t_t * inv_s * inv_s; /* may overflow to +inf: segment 0 */
     size_t j = table_find(tc->neg_g, tc->nseg + 1, -k, cache);
-    double w, nu, mu;
-    if (j >= tc->nseg)
-        j = tc->nseg - 1;
-    w = quadratic_root(tc->c2[j] * s * s - t_t, tc->c1[j] * s, tc->c0[j],
-                       tc->nu[j] > 0 ? tc->nu[j] * inv_s : 0, /* 0*inf */
-                       tc->nu_hi[j] * inv_s);
+    return j >= tc->nseg ? tc->nseg - 1 : j;
+}
+
+/* The point on segment j from its root w = 1000/n_pump. */
+static void solve_point(const tc_table *tc, size_t j, double s, double inv_s,
+                        double t_t, double w, tc_point *out)
+{
+    double nu, mu;
     if (!(w > 0)) /* a root at 0 is rounding: take the segment's end */
         w = tc->nu_hi[j] * inv_s;
     nu = w * s;
@@ -317,6 +317,39 @@ void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
     out->mu = mu;
     out->n_pump = 1000 / w;
     out->t_pump = t_t / mu;
+}
+
+void tc_solve_batch(const tc_table *tc, size_t n, const double *n_t,
+                    const double *t_t, size_t *cache, tc_point *out)
+{
+    /* Unknown w = nu/s = 1000/n_pump with s = n_t/1000: then
+     * mu*mp = t_t*w^2 gives (c2 s^2 - t_t) w^2 + c1 s w + c0 = 0,
+     * which stays finite as n_t -> 0.  In three passes over the batch,
+     * so that the divisions and square roots of different points
+     * overlap: segment, root, point. */
+    double s[TC_BATCH], inv_s[TC_BATCH], w[TC_BATCH];
+    size_t seg[TC_BATCH], i;
+    for (i = 0; i < n; i++) {
+        s[i] = n_t[i] * 1e-3;
+        inv_s[i] = 1000 / n_t[i];
+        seg[i] = solve_segment(tc, t_t[i], inv_s[i], cache);
+    }
+    for (i = 0; i < n; i++) {
+        size_t j = seg[i];
+        w[i] = quadratic_root(tc->c2[j] * s[i] * s[i] - t_t[i],
+                              tc->c1[j] * s[i], tc->c0[j],
+                              tc->nu[j] > 0 ? tc->nu[j] * inv_s[i]
+                                            : 0, /* 0*inf */
+                              tc->nu_hi[j] * inv_s[i]);
+    }
+    for (i = 0; i < n; i++)
+        solve_point(tc, seg[i], s[i], inv_s[i], t_t[i], w[i], &out[i]);
+}
+
+void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
+              tc_point *out)
+{
+    tc_solve_batch(tc, 1, &n_t, &t_t, cache, out);
 }
 
 /* Torque ratio and capacity at nu < 0: the table's rows below 0, or the

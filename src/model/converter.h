@@ -55,6 +55,12 @@ typedef struct tc_point {
 void tc_solve(const tc_table *tc, double n_t, double t_t, size_t *cache,
               tc_point *out);
 
+/* tc_solve for n <= TC_BATCH points at once (out[i] from n_t[i], t_t[i]),
+ * the same results; the points' arithmetic overlaps. */
+#define TC_BATCH 64
+void tc_solve_batch(const tc_table *tc, size_t n, const double *n_t,
+                    const double *t_t, size_t *cache, tc_point *out);
+
 /* mu and mp at a speed ratio nu < 0 (turbine against the pump): the
  * table's rows below 0, or the stall row extended (docs/model.md 4b). */
 void tc_reversal_point(const tc_table *tc, double nu, size_t *cache,
