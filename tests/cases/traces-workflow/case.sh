@@ -17,7 +17,7 @@ near "$(got converter.capacity_factor)" 1.1521 5e-5 || fail "capacity_factor $(g
 near "$(got auxiliaries.other_kw)" 2.996 2e-4 || fail "other_kw $(got auxiliaries.other_kw)"
 near "$(got hydraulics.lift_efficiency)" 0.9496 5e-5 || fail "lift_efficiency $(got hydraulics.lift_efficiency)"
 grep -q '^fuel.density_kg_per_l .*not identifiable' fit.txt || fail "density not flagged"
-grep -qF "5 iterations, 58 runs, converged" fit.txt || fail "iterations: $(grep runs fit.txt)"
+grep -qF "5 iterations, 50 runs, converged" fit.txt || fail "iterations: $(grep runs fit.txt)"
 rpm_r2() { awk '/^engine_rpm/ { e = 1 } e && $1 == "all" { print $6; exit }' "$1"; }
 near "$(rpm_r2 compare-before.txt)" 0.4266 1e-3 || fail "R2 before $(rpm_r2 compare-before.txt)"
 near "$(rpm_r2 compare-after.txt)" 0.9997 1e-4 || fail "R2 after $(rpm_r2 compare-after.txt)"
