@@ -168,12 +168,15 @@ static fcsim_status collect(fcsim_sensitivity_result *r,
     return FCSIM_OK;
 }
 
-/* By decreasing |elasticity|, then by key. */
+/* By decreasing |elasticity|, then by key: elasticities equal to 1e-12
+ * relative count as equal, so that the order does not turn on the
+ * rounding of the runs (fuel density and peak efficiency both give
+ * -1.0025 on the reference truck). */
 static int cmp_item(const void *a, const void *b)
 {
     const fcsim_sensitivity_item *x = a, *y = b;
     double dx = fabs(x->elasticity), dy = fabs(y->elasticity);
-    if (dx != dy)
+    if (dx != dy && !(fabs(dx - dy) <= 1e-12 * (dx > dy ? dx : dy)))
         return dx < dy ? 1 : -1;
     return strcmp(x->key, y->key);
 }

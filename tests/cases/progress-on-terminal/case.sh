@@ -28,16 +28,17 @@ script -qec "sh slow.sh | \"$FCSIM\" - \"$FIX/simple.ini\"" /dev/null >run.txt 2
 tr '\r' '\n' <run.txt | grep -q '^[0-9]* s, [0-9.e+]* s/s' || fail "no run progress on a terminal: $(head -c 200 run.txt | od -c | head -3)"
 counted
 # uncertainty: samples against the shard's total; the band is the same
-# bytes with and without a terminal, and -q shows nothing
+# bytes with and without a terminal, and -q shows nothing (800 samples:
+# about 0.6 s on one thread, so that the 0.2 s redraw shows)
 printf 'vehicle.mass_kg = 4000 5000\nfuel.density_kg_per_l = 0.82 0.85\n' >r.ini
-U="uncertainty \"$C\" \"$V\" --ranges r.ini --samples 200 -j 1"
-run uncertainty "$C" "$V" --ranges r.ini --samples 200 -j 1
+U="uncertainty \"$C\" \"$V\" --ranges r.ini --samples 800 -j 1"
+run uncertainty "$C" "$V" --ranges r.ini --samples 800 -j 1
 exit_is 0
 [ ! -s .err ] || fail "uncertainty progress without a terminal: $(head -c 200 .err)"
 cp .out u-plain.txt
 script -qec "\"$FCSIM\" $U >u-tty.txt" /dev/null >u.txt 2>&1 </dev/null || :
 same_bytes u-tty.txt "$W/u-plain.txt"
-tr '\r' '\n' <u.txt | grep -q '^ *[0-9]* % ([0-9]*/200 samples), [0-9.e+]* samples/s, [0-9]* s left' ||
+tr '\r' '\n' <u.txt | grep -q '^ *[0-9]* % ([0-9]*/800 samples), [0-9.e+]* samples/s, [0-9]* s left' ||
     fail "no uncertainty progress line on a terminal: $(head -c 200 u.txt | od -c | head -3)"
 counted
 script -qec "\"$FCSIM\" $U -q >u-q.txt" /dev/null >uq.txt 2>&1 </dev/null || :
