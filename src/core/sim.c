@@ -30,10 +30,13 @@
 #include "model/roadload.h"
 #include "io/rowpipe.h"
 #include "table/table.h"
+#include "core/simtest.h"
 #include "core/vehicle.h"
 #include "base/util.h"
 #include "base/inline.h"
 
+
+int simtest_flags; /* simtest.h: 0 but in the unit tests */
 
 /* ------------------------------------------------------------------ */
 /* The prepared model                                                   */
@@ -755,7 +758,8 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
         loads_at(r, iv, fa == 0 ? a : b);
         return;
     }
-    x = solve_cells(t, sgn, a, fa, b, fb);
+    x = simtest_flags & SIMTEST_BRACKETED ? NAN
+                                          : solve_cells(t, sgn, a, fa, b, fb);
     for (k = 0; k < 4; k++) {
         x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
         if (!(x > lo && x < hi))
@@ -859,7 +863,7 @@ static int standing_same(const run *r, const cycle_row *b,
 static int step_standing_repeat(run *r, const cycle_row *b, interval *iv)
 {
     const standing_state *st = &r->last;
-    if (!standing_same(r, b, iv, st))
+    if ((simtest_flags & SIMTEST_NO_REPEAT) || !standing_same(r, b, iv, st))
         return 0;
     iv->nu = st->nu;
     iv->t_pump = st->t_pump;

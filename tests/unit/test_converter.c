@@ -200,3 +200,28 @@ TEST(converter_table_validation)
                 &err));
     CHECK_HAS(err.text, "tc.csv:2:3: torque_ratio must be at least 0.01");
 }
+
+/* tc_solve_batch gives tc_solve's points bit for bit, in any mix of
+ * segments and loads (the shaped table, 64 points from creep to the
+ * coupling point and from 50 to 3000 turbine rpm). */
+TEST(converter_batch_equals_single)
+{
+    tc_table tc;
+    fcsim_error err;
+    double n_t[TC_BATCH], t_t[TC_BATCH];
+    tc_point one, batch[TC_BATCH];
+    size_t i, c1 = 0, c2 = 0;
+    CHECK(load(shaped_tc, &tc, &err));
+    for (i = 0; i < TC_BATCH; i++) {
+        n_t[i] = 50 + 3000.0 * (double)((i * 37) % TC_BATCH) / TC_BATCH;
+        t_t[i] = 0.5 + 400.0 * (double)((i * 11) % TC_BATCH) / TC_BATCH;
+    }
+    tc_solve_batch(&tc, TC_BATCH, n_t, t_t, &c1, batch);
+    for (i = 0; i < TC_BATCH; i++) {
+        tc_solve(&tc, n_t[i], t_t[i], &c2, &one);
+        CHECK(memcmp(&one, &batch[i], sizeof one) == 0);
+        CHECK(batch[i].nu > 0 && batch[i].nu <= 1);
+    }
+    tc_free(&tc);
+}
+

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "core/simtest.h"
 #include "fcsim.h"
 
 #define PI 3.14159265358979323846
@@ -873,4 +874,137 @@ TEST(summary_header_is_the_first_line_of_a_summary)
         CHECK(fcsim_format_summary_header(tiny, sizeof tiny, formats[i]) == h);
         CHECK_STR(tiny, "duratio");
     }
+}
+
+/* All the steps of a run, for comparing two runs step by step. */
+typedef struct all_steps {
+    fcsim_step *s;
+    size_t n, cap;
+} all_steps;
+
+static int keep_step(void *user, const fcsim_step *s)
+{
+    all_steps *a = user;
+    if (a->n == a->cap) {
+        size_t cap = a->cap ? 2 * a->cap : 1024;
+        fcsim_step *p = realloc(a->s, cap * sizeof *p);
+        if (!p)
+            return 1;
+        a->s = p;
+        a->cap = cap;
+    }
+    a->s[a->n++] = *s;
+    return 0;
+}
+
+/* Run vehicle v on cycle path with the loop switches flags (simtest.h)
+ * into *a and *s; FCSIM_OK or the run's status. */
+static fcsim_status run_with(const fcsim_vehicle *v, const char *path,
+                             int flags, all_steps *a, fcsim_summary *s)
+{
+    fcsim_error err;
+    fcsim_status st;
+    a->n = 0;
+    simtest_flags = flags;
+    st = fcsim_run_file(v, path, keep_step, a, s, &err);
+    simtest_flags = 0;
+    return st;
+}
+
+/* The engine-speed solve by cells (Halley on each cell's cubic, then the
+ * feasible side checked) against the bracketed search it falls back to
+ * (to 1e-12 of the speed): on the reference truck and the 1.7 m cycle,
+ * with three engine inertias and on the 2.5 t truck, every interval's
+ * engine speed agrees to 1e-11 (each lies within 1e-12 of its root, on
+ * its feasible side, and the speed is the next interval's state: over a
+ * run-down of some 7 intervals the two differ by up to 2.2e-12), the
+ * fuel rate to 1e-9 relative or 1e-6 g/h (at
+ * a run-down root it is the ramp's residual above the motoring torque),
+ * the flags exactly, and the run's fuel to 1e-10.  The cycles' brakes
+ * make the engine run down: at least 300 intervals solve. */
+TEST(run_solve_by_cells_equals_the_bracketed_search)
+{
+    static const char *const set[] = {"engine.inertia_kgm2=0.7",
+                                      "engine.inertia_kgm2=0.1",
+                                      "engine.inertia_kgm2=3", NULL};
+    static const char *const veh[] = {REF "vehicle.ini",
+                                      "data/generic-2500/vehicle.ini"};
+    all_steps a, b;
+    fcsim_summary sa, sb;
+    fcsim_error err;
+    size_t k, i, solved;
+    memset(&a, 0, sizeof a);
+    memset(&b, 0, sizeof b);
+    for (k = 0; k < 4; k++) {
+        fcsim_vehicle *v = NULL;
+        CHECK(fcsim_vehicle_load(veh[k == 3], &v, &err) == FCSIM_OK);
+        if (!v)
+            continue;
+        if (k < 3)
+            CHECK(fcsim_vehicle_set(v, set[k], NULL, &err) == FCSIM_OK);
+        CHECK(run_with(v, REF_CYCLE, 0, &a, &sa) == FCSIM_OK);
+        CHECK(run_with(v, REF_CYCLE, SIMTEST_BRACKETED, &b, &sb) == FCSIM_OK);
+        CHECK(a.n == b.n && a.n > 1000);
+        for (i = solved = 0; i < a.n && i < b.n; i++) {
+            CHECK_REL(a.s[i].engine_rpm, b.s[i].engine_rpm, 1e-11);
+            CHECK_REL_FLOOR(a.s[i].fuel_g_per_h, b.s[i].fuel_g_per_h, 1e-9,
+                            1e3);
+            CHECK(a.s[i].flags == b.s[i].flags);
+            solved += a.s[i].mode == FCSIM_MODE_BRAKE &&
+                      a.s[i].engine_rpm > 801;
+        }
+        CHECK(solved >= 300);
+        CHECK_REL(sa.fuel_l_per_h, sb.fuel_l_per_h, 1e-10);
+        CHECK(sa.infeasible_steps == sb.infeasible_steps);
+        fcsim_vehicle_free(v);
+    }
+    free(a.s);
+    free(b.s);
+}
+
+/* A standing interval whose engine-side inputs repeat the last one's
+ * takes its results: the run is the same bits with and without that
+ * shortcut, every step and the summary (the reference truck on the 1.7 m
+ * cycle, and with a measured hydraulic-power column). */
+TEST(run_standing_repeat_is_exact)
+{
+    static const char hyd[] = "time_s,speed_kmh,lift_mps,hyd_kw\n"
+                              "0,0,0,1\n1,0,0,1\n2,0,0,1\n3,0,0,2\n4,0,0,2\n"
+                              "5,3.6,0,2\n6,0,0,2\n7,0,0,2\n8,0,0.3,2\n"
+                              "9,0,0.3,2\n10,0,0.3,2\n11,0,0,2\n12,0,0,2\n";
+    char path[] = "/tmp/fcsim-test-XXXXXX";
+    all_steps a, b;
+    fcsim_summary sa, sb;
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    size_t i, standing;
+    FILE *f;
+    int fd;
+    memset(&a, 0, sizeof a);
+    memset(&b, 0, sizeof b);
+    CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
+    CHECK(run_with(v, REF_CYCLE, 0, &a, &sa) == FCSIM_OK);
+    CHECK(run_with(v, REF_CYCLE, SIMTEST_NO_REPEAT, &b, &sb) == FCSIM_OK);
+    CHECK(a.n == b.n);
+    for (i = standing = 0; i < a.n && i < b.n; i++) {
+        CHECK(memcmp(&a.s[i], &b.s[i], sizeof a.s[i]) == 0);
+        standing += a.s[i].speed_kmh == 0;
+    }
+    CHECK(standing > 1000);
+    CHECK(memcmp(&sa, &sb, sizeof sa) == 0);
+    fd = mkstemp(path);
+    f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    CHECK(f && fputs(hyd, f) >= 0 && fclose(f) == 0);
+    CHECK(run_with(v, path, 0, &a, &sa) == FCSIM_OK);
+    CHECK(run_with(v, path, SIMTEST_NO_REPEAT, &b, &sb) == FCSIM_OK);
+    CHECK(a.n == 12 && b.n == 12);
+    for (i = 0; i < a.n && i < b.n; i++)
+        CHECK(memcmp(&a.s[i], &b.s[i], sizeof a.s[i]) == 0);
+    CHECK(memcmp(&sa, &sb, sizeof sa) == 0);
+    /* the measured power is what the pump gives: 1 kW, then 2 kW */
+    CHECK(a.n == 12 && a.s[0].hydraulic_kw == 1 && a.s[3].hydraulic_kw == 2);
+    unlink(path);
+    fcsim_vehicle_free(v);
+    free(a.s);
+    free(b.s);
 }
