@@ -2,12 +2,14 @@
 #include "io/cycle.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/err.h"
 #include "base/num.h"
 #include "base/util.h"
+#include "io/hugemem.h"
 
 #define COL_NAME(id, name, unit, req, lo, hi, hint, help) name,
 #define COL_REQUIRED(id, name, unit, req, lo, hi, hint, help) req,
@@ -309,6 +311,53 @@ int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
 /* Whole cycles in memory                                               */
 /* ------------------------------------------------------------------ */
 
+/* Rows the whole source is expected to hold, from the n rows read so far
+ * and the bytes they took (a sixteenth more, and 64); 0 when its size is
+ * not known. */
+static size_t estimate_rows(const cycle_reader *r, size_t n)
+{
+    long long size = r->csv.io.size, done = lineio_offset(&r->csv.io);
+    double est;
+    if (size < 0 || done <= 0)
+        return 0;
+    est = (double)n * (double)size / (double)done * 1.0625 + 64;
+    return est < (double)(SIZE_MAX / sizeof(cycle_row)) ? (size_t)est : 0;
+}
+
+/* Room for more than c->n rows: the first 1 024 rows in a small block,
+ * then room for the rows the file's size predicts (at least a quarter
+ * more), on huge pages when large (io/hugemem.h: a page fault per 36 rows
+ * otherwise); 0 or -1 when out of memory. */
+static int grow_rows(const cycle_reader *r, fcsim_cycle *c, size_t *cap)
+{
+    size_t est = estimate_rows(r, c->n), ncap;
+    cycle_row *rows;
+    if (*cap == 0)
+        ncap = 1024;
+    else if (est > *cap + *cap / 4)
+        ncap = est;
+    else if (*cap <= SIZE_MAX / sizeof *rows / 2)
+        ncap = 2 * *cap;
+    else
+        return -1;
+    if (*cap == 1024 && ncap * sizeof *rows >= HUGEMEM_MIN) {
+        rows = hugemem_alloc(ncap * sizeof *rows); /* aligned: a fresh block */
+        if (rows) {
+            memcpy(rows, c->rows, c->n * sizeof *rows);
+            free(c->rows);
+        }
+    } else {
+        rows = realloc(c->rows, ncap * sizeof *rows);
+        if (rows)
+            hugemem_advise(rows, ncap * sizeof *rows);
+    }
+    if (!rows)
+        return -1;
+    c->rows = rows;
+    *cap = ncap;
+    return 0;
+}
+
 static fcsim_status drain(cycle_reader *r, const char *name,
                           fcsim_cycle **out, fcsim_error *err)
 {
@@ -330,18 +379,17 @@ static fcsim_status drain(cycle_reader *r, const char *name,
     if (!c->name)
         goto nomem;
     for (;;) {
-        if (c->n == cap) {
-            size_t ncap = cap ? 2 * cap : 1024;
-            cycle_row *rows = realloc(c->rows, ncap * sizeof *rows);
-            if (!rows)
-                goto nomem;
-            c->rows = rows;
-            cap = ncap;
-        }
+        if (c->n == cap && grow_rows(r, c, &cap) < 0)
+            goto nomem;
         got = cycle_reader_next(r, &c->rows[c->n], err);
         if (got <= 0)
             break;
         c->n++;
+    }
+    if (cap - c->n > 4096) { /* give back the estimate's untouched rest */
+        cycle_row *rows = realloc(c->rows, c->n * sizeof *rows);
+        if (rows)
+            c->rows = rows;
     }
     if (got == 0 && c->n < 2)
         err_set(err, FCSIM_EINPUT, name, c->n ? c->rows[0].line : 0, 0,

@@ -147,6 +147,12 @@ void lineio_close(lineio *io)
     io->tail = NULL;
 }
 
+long long lineio_offset(const lineio *io)
+{
+    return io->fd < 0 ? (long long)io->mem_pos
+                      : io->nread - (long long)(io->end - io->pos);
+}
+
 /* Refill the file buffer; -1 on read error. */
 static int refill(lineio *io, fcsim_error *err)
 {
@@ -182,6 +188,7 @@ static int refill(lineio *io, fcsim_error *err)
     if (n > 0 && io->cr == LINEIO_NO_NUL) /* likewise */
         io->cr = find_cr(io->buf, io->end, io->end + (size_t)n);
     io->end += (size_t)n;
+    io->nread += n;
     io->buf[io->end] = '\0'; /* ends an unterminated last line */
     return 0;
 }

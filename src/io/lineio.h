@@ -36,6 +36,7 @@ typedef struct lineio {
     uint64_t hash;      /* FNV-1a 64 of the bytes before buf + hashed */
     size_t hashed;      /* offset in buf up to which hash covers */
     long long nhashed;  /* bytes hashed in all */
+    long long nread;    /* bytes read from fd in all */
     filehash_id id;     /* the file's identity when opened */
 } lineio;
 
@@ -58,6 +59,9 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
  * scanner may stop at the first byte it does not want instead of
  * checking the length as well. */
 int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err);
+
+/* Bytes of the source consumed so far (up to the read position). */
+long long lineio_offset(const lineio *io);
 
 /* Close; a regular file read to its end (every line returned, then 0)
  * leaves its hash for fcsim_file_hash (io/filehash.h). */

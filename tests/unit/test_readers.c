@@ -383,3 +383,66 @@ TEST(rowpipe_equals_the_reader)
     free(bad);
     free(one);
 }
+
+/* ------------------------------------------------------------------ */
+/* Whole cycles: the row array sized from the file                      */
+/* ------------------------------------------------------------------ */
+
+/* A cycle of `rows` rows, row i at t = i/4 s and speed (i % 97) / 8 km/h
+ * (exact decimals); the first `padded` rows carry a 300-byte comment
+ * field, so that an estimate from them undershoots.  malloc'd. */
+static char *sized_cycle(long rows, long padded, size_t *len)
+{
+    size_t cap = 64 + (size_t)rows * 40 + (size_t)padded * 300, n;
+    char *s = malloc(cap), pad[301];
+    long i;
+    if (!s)
+        return NULL;
+    memset(pad, 'x', 300);
+    pad[300] = '\0';
+    n = (size_t)snprintf(s, cap, "time_s,speed_kmh,_note\n");
+    for (i = 0; i < rows; i++)
+        n += (size_t)snprintf(s + n, cap - n, "%.2f,%.3f,%s\n", (double)i / 4,
+                              (double)(i % 97) / 8, i < padded ? pad : "");
+    *len = n;
+    return s;
+}
+
+/* Rows of c that differ from sized_cycle's values (t, v, line). */
+static long sized_mismatches(const fcsim_cycle *c, long rows)
+{
+    long i, bad = 0;
+    for (i = 0; i < rows; i++)
+        bad += c->rows[i].t != (double)i / 4 ||
+               c->rows[i].v != (double)(i % 97) / 8 / 3.6 ||
+               c->rows[i].line != i + 2;
+    return bad;
+}
+
+TEST(cycle_load_sizes_rows_from_the_file)
+{
+    static const long rows[] = {2, 1023, 1024, 1025, 60000, 150000};
+    char path[] = "/tmp/fcsim-test-sized-XXXXXX";
+    size_t k;
+    for (k = 0; k < 2 * sizeof rows / sizeof rows[0]; k++) {
+        long n = rows[k / 2], padded = k % 2 ? 4000 : 0;
+        size_t len = 0;
+        char *t = sized_cycle(n, padded, &len);
+        fcsim_cycle *c = NULL;
+        fcsim_error err;
+        int fd = mkstemp(path);
+        FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
+        CHECK(t && f && fwrite(t, 1, len, f) == len && fclose(f) == 0);
+        CHECK(fcsim_cycle_load(path, &c, &err) == FCSIM_OK && c &&
+              c->n == (size_t)n && sized_mismatches(c, n) == 0);
+        fcsim_cycle_free(c);
+        c = NULL;
+        CHECK(t && fcsim_cycle_load_buffer(t, len, "t.csv", &c, &err) ==
+                       FCSIM_OK && c && c->n == (size_t)n &&
+              sized_mismatches(c, n) == 0);
+        fcsim_cycle_free(c);
+        remove(path);
+        memcpy(path + strlen(path) - 6, "XXXXXX", 6);
+        free(t);
+    }
+}
