@@ -58,6 +58,7 @@ static fcsim_status read_header(cycle_reader *r, fcsim_error *err)
         return err->status;
     }
     r->width = r->csv.nfields;
+    r->in_place = 0;
     {
         size_t f;
         int c;
@@ -195,13 +196,12 @@ static inline void build_row(cycle_reader *r, const double *v, char gear,
 }
 
 /* Scan one field of the fast path at *pp; 0 when the line needs the
- * general path. */
-static int fast_field(const cycle_reader *r, int c, const char **pp,
-                      const char *end, double *v, char *gear)
+ * general path.  Every scan stops at '\r', '\n' or a NUL. */
+static inline int fast_field(int c, const char **pp, double *v, char *gear)
 {
     const char *p = *pp;
     if (c == CC_GEAR) {
-        if (p < end && *p != ',' && !util_is_blank(*p)) {
+        if ((unsigned char)*p > ' ' && *p != ',') { /* not empty */
             char g = (char)(*p & ~0x20);
             if (g != 'F' && g != 'R' && g != 'N')
                 return 0;
@@ -209,57 +209,90 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
             p++;
         }
     } else if (c >= 0) {
-        if (!num_scan_fast(p, &v[c], &p) || /* stops at *end at the latest */
-            !in_range(c, v[c]))
+        if (!num_scan_fast(p, &v[c], &p) || !in_range(c, v[c]))
             return 0;
     } else { /* a comment column: up to the comma, unless quoted */
-        while (p < end && *p != ',' && *p != '"')
+        while (*p != ',' && *p != '"' && *p != '\n' && *p != '\r' &&
+               *p != '\0')
             p++;
-        if (p < end && *p == '"')
+        if (*p == '"')
             return 0;
     }
-    (void)r;
     *pp = p;
     return 1;
 }
 
-/* The common row: no quotes, short plain numbers, every value within its
- * column's range, checked as it is read (a
- * quote stops a number or a gear, so such a line takes the general path).
- * The line is followed by '\r', '\n' or a NUL (lineio_next), which
- * ends every scan; the separator checks keep them inside the line.
- * Reads it straight from the line into *row; 1, or 0 when the general
- * path must parse the line (and report its errors). */
+/* The common row at s: no quotes, short plain numbers, every value within
+ * its column's range, checked as it is read (a quote stops a number or a
+ * gear, so such a line takes the general path), into v[CC_*] (absent
+ * columns as in r->absent), *gear and *lift_col.  The byte after the last
+ * field and its blanks, which the caller checks is the line's end; NULL
+ * when the general path must read the line (and report its errors).
+ * Every scan stops at '\r', '\n' or a NUL, and one of them ends s. */
+static inline const char *scan_row(const cycle_reader *r, const char *s,
+                                   double *v, char *gear, int *lift_col)
+{
+    const char *p = s;
+    size_t f;
+    memcpy(v, r->absent, sizeof(double) * CC_N);
+    *gear = 0;
+    *lift_col = 0;
+    for (f = 0;; f++) {
+        int c = r->fieldcol[f];
+        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
+            p++; /* the terminators are not blanks */
+        if (c == CC_LIFT)
+            *lift_col = (int)(p - s) + 1;
+        if (!fast_field(c, &p, v, gear))
+            return NULL;
+        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
+            p++;
+        if (f + 1 == r->width)
+            return p;
+        if (*p != ',')
+            return NULL;
+        p++;
+    }
+}
+
+/* The fast path for the line s[0..len) that lineio_next returned (followed
+ * by '\r', '\n' or a NUL); 1 with *row, or 0. */
 static int fast_row(cycle_reader *r, const char *s, size_t len,
                     cycle_row *row)
 {
-    const char *p = s, *end = s + len;
     double v[CC_N];
-    char gear = 0;
-    long lift_col = 0;
-    size_t f;
-    memcpy(v, r->absent, sizeof v);
-    for (f = 0; f < r->width; f++) {
-        int c = r->fieldcol[f];
-        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
-            p++; /* *end is not a blank; digits, signs, commas > ' ' */
-        if (c == CC_LIFT)
-            lift_col = (long)(p - s) + 1;
-        if (!fast_field(r, c, &p, end, v, &gear))
-            return 0;
-        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
-            p++;
-        if (f + 1 < r->width) {
-            if (*p != ',') /* nor a comma */
-                return 0;
-            p++;
-        } else if (p != end) {
-            return 0;
-        }
-    }
-    if (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S))
+    char gear;
+    int lift_col;
+    if (scan_row(r, s, v, &gear, &lift_col) != s + len ||
+        (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
         return 0;
-    build_row(r, v, gear, (int)lift_col, row);
+    build_row(r, v, gear, lift_col, row);
+    return 1;
+}
+
+/* The fast path on the line in place at the reader's position
+ * (lineio_peek), consumed when it reads: 1 with *row, or 0 when the line
+ * must come from lineio_next (a comment, a blank line, a line at the end
+ * of the block read or of the source, one the fast path does not read). */
+static int fast_row_in_place(cycle_reader *r, cycle_row *row)
+{
+    const char *s = lineio_peek(&r->csv.io), *e;
+    double v[CC_N];
+    char gear;
+    int lift_col;
+    size_t n;
+    if (!s || (e = scan_row(r, s, v, &gear, &lift_col)) == NULL)
+        return 0;
+    n = (size_t)(e - s) + 1;
+    if (*e == '\r')
+        e++, n++;
+    if (*e != '\n' || n - 1 > (size_t)FCSIM_MAX_LINE ||
+        (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
+        return 0;
+    lineio_take(&r->csv.io, n);
+    r->csv.line = r->csv.io.lineno;
+    r->in_place++;
+    build_row(r, v, gear, lift_col, row);
     return 1;
 }
 
@@ -293,14 +326,16 @@ static int slow_row(cycle_reader *r, cycle_row *row, fcsim_error *err)
 
 int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
 {
-    const char *s;
-    size_t len;
-    int got = csv_next_line(&r->csv, &s, &len, err);
-    if (got <= 0)
-        return got;
-    if (!fast_row(r, s, len, row) &&
-        (csv_split(&r->csv, s, len, err) < 0 || slow_row(r, row, err) < 0))
-        return -1;
+    if (!fast_row_in_place(r, row)) {
+        const char *s;
+        size_t len;
+        int got = csv_next_line(&r->csv, &s, &len, err);
+        if (got <= 0)
+            return got;
+        if (!fast_row(r, s, len, row) &&
+            (csv_split(&r->csv, s, len, err) < 0 || slow_row(r, row, err) < 0))
+            return -1;
+    }
     r->have_prev = 1;
     r->prev_t = row->t;
     r->prev_line = row->line;

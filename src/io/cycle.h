@@ -73,6 +73,7 @@ typedef struct cycle_reader {
     long prev_line;
     double grade;   /* last grade and its cos/sin (cache) */
     double cos_a, sin_a;
+    long in_place;  /* rows read in place (lineio_peek), for the tests */
 } cycle_reader;
 
 /* Open and read the header.  FCSIM_OK or an error status. */

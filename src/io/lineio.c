@@ -18,8 +18,7 @@
  * page fault, some 1.2 us on the benchmark machine). */
 #define LINEIO_READ ((size_t)1 << 16)
 
-/* Offset in base of the first '\r' in [from, to), or LINEIO_NO_NUL. */
-static size_t find_cr(const char *base, size_t from, size_t to)
+size_t lineio_find_cr(const char *base, size_t from, size_t to)
 {
     const char *p = from < to ? memchr(base + from, '\r', to - from) : NULL;
     return p ? (size_t)(p - base) : LINEIO_NO_NUL;
@@ -40,7 +39,10 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
         if (z)
             io->nul = (size_t)(z - io->mem);
     }
-    io->cr = find_cr(io->mem, 0, io->mem_len);
+    io->cr = lineio_find_cr(io->mem, 0, io->mem_len);
+    io->mem_scan = io->mem_len;
+    while (io->mem_scan > 0 && io->mem[io->mem_scan - 1] != '\n')
+        io->mem_scan--;
 }
 
 /* The text of errno value e in buf (strerror_r: strerror may share one
@@ -119,6 +121,7 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
         close(fd);
         return err_nomem(err, path);
     }
+    io->buf[0] = '\0'; /* lineio_peek before the first read */
     io->name = path;
     io->fd = fd;
     io->cap = LINEIO_CAP;
@@ -186,23 +189,11 @@ static int refill(lineio *io, fcsim_error *err)
             io->nul = (size_t)(z - io->buf);
     }
     if (n > 0 && io->cr == LINEIO_NO_NUL) /* likewise */
-        io->cr = find_cr(io->buf, io->end, io->end + (size_t)n);
+        io->cr = lineio_find_cr(io->buf, io->end, io->end + (size_t)n);
     io->end += (size_t)n;
     io->nread += n;
     io->buf[io->end] = '\0'; /* ends an unterminated last line */
     return 0;
-}
-
-/* The hash carried over the bytes up to the read position: each line as
- * it is returned (the simulation of the rows before it overlaps). */
-static inline void hash_to_pos(lineio *io)
-{
-    if (io->hashing) {
-        io->hash = hash_fnv1a64_inline(io->hash, io->buf + io->hashed,
-                                       io->pos - io->hashed);
-        io->nhashed += (long long)(io->pos - io->hashed);
-        io->hashed = io->pos;
-    }
 }
 
 /* Find the next raw line (terminator excluded); 1, 0 at end, -1 error. */
@@ -228,7 +219,7 @@ static int next_raw(lineio *io, const char **line, size_t *len,
             *line = start;
             *len = (size_t)(p - start);
             io->pos += *len + 1;
-            hash_to_pos(io);
+            lineio_hash_to_pos(io);
             return 1;
         }
         if (io->at_eof) {
@@ -237,7 +228,7 @@ static int next_raw(lineio *io, const char **line, size_t *len,
             *line = start;
             *len = rest;
             io->pos = io->end;
-            hash_to_pos(io);
+            lineio_hash_to_pos(io);
             return 1;
         }
         if (rest > (size_t)FCSIM_MAX_LINE + 1) {
@@ -278,8 +269,8 @@ static int line_has_cr(lineio *io, const char *line, size_t len)
     base = io->fd < 0 ? io->mem : io->buf;
     if (io->cr >= (size_t)(line - base) + len)
         return 0;
-    io->cr = io->fd < 0 ? find_cr(base, io->mem_pos, io->mem_len)
-                        : find_cr(base, io->pos, io->end); /* the next one */
+    io->cr = io->fd < 0 ? lineio_find_cr(base, io->mem_pos, io->mem_len)
+                        : lineio_find_cr(base, io->pos, io->end); /* the next one */
     return 1;
 }
 

@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "base/hash.h"
 #include "fcsim.h"
 #include "io/filehash.h"
 
@@ -20,6 +21,7 @@ typedef struct lineio {
     int fd;             /* -1 when reading from memory */
     const char *mem;    /* memory source */
     size_t mem_len, mem_pos;
+    size_t mem_scan;    /* offset just past mem's last '\n' (0: none) */
     char *tail;         /* copy of an unterminated last line of mem, with
                            a NUL after it */
     char *buf;          /* file source: read buffer */
@@ -59,6 +61,52 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
  * scanner may stop at the first byte it does not want instead of
  * checking the length as well. */
 int lineio_next(lineio *io, const char **line, size_t *len, fcsim_error *err);
+
+/* Reading a line in place (the cycle reader's fast path), without
+ * lineio_next's copy of its checks: lineio_peek gives the unread bytes, or
+ * NULL when none can be scanned in place; from the pointer on, every byte
+ * up to the first '\n', '\r' or NUL can be read, and there is such a byte.
+ * A scanner that finds a whole line there -- ending in '\n' (or "\r\n"),
+ * no NUL and no other '\r' in it, at most FCSIM_MAX_LINE bytes before its
+ * terminator, not the first line -- consumes it and its terminator, n
+ * bytes, with lineio_take, as if lineio_next had returned it.  Any other
+ * line is left to lineio_next (which reports its errors). */
+static inline const char *lineio_peek(const lineio *io)
+{
+    if (io->fd >= 0)
+        return io->buf + io->pos; /* buf[end] is a NUL */
+    return io->mem_pos < io->mem_scan ? io->mem + io->mem_pos : NULL;
+}
+
+/* Offset in base of the first '\r' in [from, to), or LINEIO_NO_NUL. */
+size_t lineio_find_cr(const char *base, size_t from, size_t to);
+
+/* The hash carried over the bytes up to the read position: each line as
+ * it is returned (the simulation of the rows before it overlaps). */
+static inline void lineio_hash_to_pos(lineio *io)
+{
+    if (io->hashing) {
+        io->hash = hash_fnv1a64_inline(io->hash, io->buf + io->hashed,
+                                       io->pos - io->hashed);
+        io->nhashed += (long long)(io->pos - io->hashed);
+        io->hashed = io->pos;
+    }
+}
+
+static inline void lineio_take(lineio *io, size_t n)
+{
+    io->lineno++;
+    if (io->fd < 0) {
+        io->mem_pos += n;
+        if (io->cr < io->mem_pos) /* a CRLF line: the next '\r' */
+            io->cr = lineio_find_cr(io->mem, io->mem_pos, io->mem_len);
+    } else {
+        io->pos += n;
+        lineio_hash_to_pos(io);
+        if (io->cr < io->pos)
+            io->cr = lineio_find_cr(io->buf, io->pos, io->end);
+    }
+}
 
 /* Bytes of the source consumed so far (up to the read position). */
 long long lineio_offset(const lineio *io);

@@ -446,3 +446,220 @@ TEST(cycle_load_sizes_rows_from_the_file)
         free(t);
     }
 }
+
+/* ------------------------------------------------------------------ */
+/* Rows read in place equal rows read line by line                      */
+/* ------------------------------------------------------------------ */
+
+/* The two rows, bit for bit, field by field (NaN values too). */
+static int same_row_bits(const cycle_row *a, const cycle_row *b)
+{
+    return memcmp(&a->t, &b->t, sizeof a->t) == 0 &&
+           memcmp(&a->v, &b->v, sizeof a->v) == 0 &&
+           memcmp(&a->cos_a, &b->cos_a, sizeof a->cos_a) == 0 &&
+           memcmp(&a->sin_a, &b->sin_a, sizeof a->sin_a) == 0 &&
+           memcmp(&a->lift, &b->lift, sizeof a->lift) == 0 &&
+           memcmp(&a->steer, &b->steer, sizeof a->steer) == 0 &&
+           memcmp(&a->hyd_kw, &b->hyd_kw, sizeof a->hyd_kw) == 0 &&
+           memcmp(a->meas, b->meas, sizeof a->meas) == 0 &&
+           a->line == b->line && a->lift_col == b->lift_col &&
+           a->gear == b->gear;
+}
+
+/* Every row of r into *rows (realloc'd, *n of them), r closed: the last
+ * cycle_reader_next result (0 at the end, -1 on error). */
+static int read_all(cycle_reader *r, cycle_row **rows, size_t *n,
+                    fcsim_error *err)
+{
+    size_t cap = 0;
+    int got = -1;
+    *n = 0;
+    for (;;) {
+        if (*n == cap) {
+            cycle_row *g = realloc(*rows, (cap = 2 * cap + 64) * sizeof *g);
+            if (!g)
+                break;
+            *rows = g;
+        }
+        if ((got = cycle_reader_next(r, &(*rows)[*n], err)) <= 0)
+            break;
+        (*n)++;
+    }
+    cycle_reader_close(r);
+    return got;
+}
+
+/* The text as the line-by-line reader sees it (lineio_next for every
+ * line: the reader as it was before lines were read in place) against the
+ * reader on it as a file and as a buffer: the same rows bit for bit, the
+ * same end or the same message; fcsim_cycle_load of the file notes its
+ * hash.  The rows read, negated when the reading failed; *in_place the
+ * fewer of the rows read in place in the two. */
+static long in_place_matches_lines(const char *text, size_t len,
+                                   long *in_place)
+{
+    char path[] = "/tmp/fcsim-test-inplace-XXXXXX";
+    cycle_reader r;
+    fcsim_error err, e2;
+    cycle_row *want = NULL, *rows = NULL;
+    size_t n = 0, m, k;
+    int got = -1, g2, mode, fd = mkstemp(path);
+    FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
+    fcsim_cycle *c = NULL;
+    *in_place = -1;
+    CHECK(f && fwrite(text, 1, len, f) == len && fclose(f) == 0);
+    if (cycle_reader_open_buffer(&r, text, len, path, &err) == FCSIM_OK) {
+        r.csv.io.mem_scan = 0; /* nothing in place: every line by lineio */
+        got = read_all(&r, &want, &n, &err);
+    }
+    for (mode = 0; mode < 2; mode++) {
+        int same;
+        CHECK((mode == 0 ? cycle_reader_open(&r, path, &e2)
+                         : cycle_reader_open_buffer(&r, text, len, path,
+                                                    &e2)) == FCSIM_OK);
+        g2 = read_all(&r, &rows, &m, &e2);
+        same = g2 == got && m == n;
+        for (k = 0; same && k < n; k++)
+            same = same_row_bits(&rows[k], &want[k]);
+        CHECK(same);
+        if (got < 0)
+            CHECK_STR(e2.text, err.text);
+        if (*in_place < 0 || r.in_place < *in_place)
+            *in_place = r.in_place;
+    }
+    if (fcsim_cycle_load(path, &c, &e2) == FCSIM_OK) { /* its hash noted */
+        struct stat sb;
+        filehash_id id;
+        uint64_t h = 0;
+        CHECK(got == 0 && stat(path, &sb) == 0);
+        filehash_id_of(&sb, &id);
+        CHECK(filehash_lookup(&id, &h) && h == fcsim_hash64(text, len));
+        fcsim_cycle_free(c);
+    } else {
+        CHECK(got < 0 || n < 2);
+    }
+    remove(path);
+    free(want);
+    free(rows);
+    return got == 0 ? (long)n : -(long)n;
+}
+
+/* n rows of every column (and a comment column), row `bad` (1-based)
+ * replaced by `badrow`; LF or CRLF line ends; malloc'd, *len set. */
+static char *in_place_text(long n, long bad, const char *badrow, int crlf,
+                           size_t *len)
+{
+    size_t cap = 256 + (size_t)n * 160 + strlen(badrow) + 70000, m = 0;
+    char *s = malloc(cap);
+    const char *nl = crlf ? "\r\n" : "\n";
+    long i;
+    if (!s)
+        return NULL;
+    m += (size_t)snprintf(s, cap,
+                          "# a comment%s time_s ,speed_kmh,grade_pct,gear,"
+                          "lift_mps,steer,hyd_kw,_note,meas_engine_rpm,"
+                          "meas_fuel_g_per_h,meas_fuel_l_per_h,meas_pump_bar,"
+                          "meas_speed_kmh%s",
+                          nl, nl);
+    for (i = 1; i <= n; i++) {
+        if (i == bad) {
+            m += (size_t)snprintf(s + m, cap - m, "%s%s", badrow, nl);
+            continue;
+        }
+        if (i % 97 == 0)
+            m += (size_t)snprintf(s + m, cap - m, "%s# note %ld%s  %s", nl,
+                                  i, nl, nl); /* blank, comment, blanks */
+        m += (size_t)snprintf(
+            s + m, cap - m,
+            "%ld.%03ld, %ld.%06ld ,%s%ld.%02ld,%s,%s%ld.%04ld,\t0.%02ld,%ld.5,"
+            "%s,%ld,%ld.25,0.5,%ld,%ld.125%s",
+            i / 4, (i % 4) * 250, i % 13, (i * 7919) % 1000000,
+            i % 5 == 0 ? "-" : "", i % 3, i % 100, i % 3 ? "F" : "r",
+            i % 2 ? "-" : "+", i % 2, i % 10000, i % 100, i % 40,
+            i % 11 ? "free text" : "", 800 + i % 1500, i % 900, i % 250,
+            i % 30, nl);
+    }
+    *len = m;
+    return s;
+}
+
+TEST(cycle_rows_in_place_equal_line_by_line)
+{
+    /* row `bad` (at t = bad / 4 s unless the case is about time) and the
+     * rows read: all 3 000, one fewer for a skipped line, or -(bad - 1)
+     * for an error at row `bad` */
+    static const struct {
+        long bad;
+        const char *row;
+        long want;
+    } cases[] = {
+        {0, "", 3000},
+        {5, "1.25,2,0,F,0,0,0,\"quoted, note\",800,1,1,1,1", 3000},
+        {6, "\"1.5\",2,0,F,0,0,0,x,800,1,1,1,1", 3000}, /* a quoted number */
+        {7, "1.75,2,0,F,0,0,0,x\ry,800,1,1,1,1", -6},   /* a bare CR */
+        {8, "2,2,0,X,0,0,0,x,800,1,1,1,1", -7},
+        {9, "2.25,2000,0,F,0,0,0,x,800,1,1,1,1", -8},  /* out of range */
+        {10, "2.5,2,0,F,0,0,0,x,800,1,1,1", -9},       /* a field short */
+        {11, "2.75,2,0,F,0,0,0,x,800,1,1,1,1,9", -10}, /* a field more */
+        {12, "2.75,2,0,F,0,0,0,x,800,1,1,1,1", -11},   /* time repeats */
+        {13, "3.0000001,2,0,F,0,0,0,x,800,1,1,1,1", -12}, /* step < 1 us */
+        {14, "3.5,1e0,0,F,0,0,0,x,800,1,1,1,1", 3000}, /* an exponent */
+        {15, "3.75,2,0,F,0,0,0,x\x01y,800,1,1,1,1", 3000},
+        {16, "4,2,0,F,0,0,0,x,800,1,1,1,1\r", -15}, /* a CR before CRLF */
+        {2979, "x", -2978},
+        {2980, "", 2999}, /* a blank line */
+    };
+    size_t k;
+    for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        int crlf;
+        for (crlf = 0; crlf < 2; crlf++) {
+            long in_place;
+            size_t len;
+            char *t = in_place_text(3000, cases[k].bad, cases[k].row, crlf,
+                                    &len);
+            CHECK(t != NULL);
+            if (!t)
+                continue;
+            CHECK(in_place_matches_lines(t, len, &in_place) ==
+                  (crlf || cases[k].bad != 16 ? cases[k].want : 3000));
+            /* all but the lines at the ends of the blocks read, or a
+             * few after the comment lines, and the slow path's */
+            CHECK(in_place >= (labs(cases[k].want) < 30 ? 1 : 2700));
+            free(t);
+        }
+    }
+}
+
+/* in_place_matches_lines of a NUL-terminated text. */
+static long in_place_str(const char *text)
+{
+    long in_place;
+    return in_place_matches_lines(text, strlen(text), &in_place);
+}
+
+TEST(cycle_rows_in_place_at_the_edges)
+{
+    /* a NUL byte, a long line of blanks, no newline at the end, a CR at
+     * the end, a header only, a row short of the two needed */
+    static const char nul[] = "time_s,speed_kmh\n0,1\n1,\0\n2,3\n";
+    char *lng;
+    size_t n = 70000;
+    long in_place;
+    CHECK(in_place_matches_lines(nul, sizeof nul - 1, &in_place) == -1);
+    CHECK(in_place_str("time_s,speed_kmh\n0,1\n1,2") == 2);
+    CHECK(in_place_str("time_s,speed_kmh\n0,1\n1,2\r") == 2);
+    CHECK(in_place_str("time_s,speed_kmh\n0,1\n1,2\r\r\n") == -1);
+    CHECK(in_place_str("time_s,speed_kmh\n0,1\n") == 1); /* load: too few */
+    CHECK(in_place_str("time_s,speed_kmh\n0,1\n1,2\n  \n") == 2);
+    CHECK(in_place_str("time_s,speed_kmh\r\n0,1\r\n1,2\r\n") == 2);
+    lng = malloc(n + 64);
+    CHECK(lng != NULL);
+    if (lng) {
+        size_t m = (size_t)snprintf(lng, 64, "time_s,speed_kmh\n0,1\n1,");
+        memset(lng + m, ' ', n);
+        m += n;
+        m += (size_t)snprintf(lng + m, 64, "2\n3,4\n");
+        CHECK(in_place_matches_lines(lng, m, &in_place) == -1);
+        free(lng);
+    }
+}
