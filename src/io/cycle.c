@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/err.h"
+#include "base/hash.h"
 #include "base/num.h"
 #include "base/util.h"
 #include "io/hugemem.h"
@@ -228,11 +229,15 @@ static inline int fast_field(int c, const char **pp, double *v, char *gear)
  * columns as in r->absent), *gear and *lift_col.  The byte after the last
  * field and its blanks, which the caller checks is the line's end; NULL
  * when the general path must read the line (and report its errors).
- * Every scan stops at '\r', '\n' or a NUL, and one of them ends s. */
+ * Every scan stops at '\r', '\n' or a NUL, and one of them ends s.
+ * With h, the bytes before the one returned are hashed into *h (FNV-1a)
+ * a field at a time, so that the hash's serial chain overlaps the parsing
+ * of the next field rather than stalling the row after it. */
 static inline const char *scan_row(const cycle_reader *r, const char *s,
-                                   double *v, char *gear, int *lift_col)
+                                   double *v, char *gear, int *lift_col,
+                                   uint64_t *h)
 {
-    const char *p = s;
+    const char *p = s, *q = s;
     size_t f;
     memcpy(v, r->absent, sizeof(double) * CC_N);
     *gear = 0;
@@ -247,6 +252,10 @@ static inline const char *scan_row(const cycle_reader *r, const char *s,
             return NULL;
         while ((unsigned char)*p <= ' ' && util_is_blank(*p))
             p++;
+        if (h) {
+            *h = hash_fnv1a64_inline(*h, q, (size_t)(p - q));
+            q = p;
+        }
         if (f + 1 == r->width)
             return p;
         if (*p != ',')
@@ -263,7 +272,7 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
     double v[CC_N];
     char gear;
     int lift_col;
-    if (scan_row(r, s, v, &gear, &lift_col) != s + len ||
+    if (scan_row(r, s, v, &gear, &lift_col, NULL) != s + len ||
         (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
         return 0;
     build_row(r, v, gear, lift_col, row);
@@ -276,21 +285,28 @@ static int fast_row(cycle_reader *r, const char *s, size_t len,
  * of the block read or of the source, one the fast path does not read). */
 static int fast_row_in_place(cycle_reader *r, cycle_row *row)
 {
-    const char *s = lineio_peek(&r->csv.io), *e;
+    lineio *io = &r->csv.io;
+    const char *s = lineio_peek(io), *e, *end;
     double v[CC_N];
     char gear;
     int lift_col;
-    size_t n;
-    if (!s || (e = scan_row(r, s, v, &gear, &lift_col)) == NULL)
+    uint64_t h = io->hash;
+    if (!s)
         return 0;
-    n = (size_t)(e - s) + 1;
-    if (*e == '\r')
-        e++, n++;
-    if (*e != '\n' || n - 1 > (size_t)FCSIM_MAX_LINE ||
+    e = io->hashing ? scan_row(r, s, v, &gear, &lift_col, &h)
+                    : scan_row(r, s, v, &gear, &lift_col, NULL);
+    if (!e)
+        return 0;
+    end = *e == '\r' ? e + 1 : e; /* the '\n' */
+    if (*end != '\n' || (size_t)(e - s) > (size_t)FCSIM_MAX_LINE ||
         (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
         return 0;
-    lineio_take(&r->csv.io, n);
-    r->csv.line = r->csv.io.lineno;
+    if (io->hashing) /* the fields' bytes are in h: the terminator */
+        lineio_take_hashed(io, (size_t)(end + 1 - s),
+                           hash_fnv1a64_inline(h, e, (size_t)(end + 1 - e)));
+    else
+        lineio_take(io, (size_t)(end + 1 - s));
+    r->csv.line = io->lineno;
     r->in_place++;
     build_row(r, v, gear, lift_col, row);
     return 1;

@@ -108,6 +108,19 @@ static inline void lineio_take(lineio *io, size_t n)
     }
 }
 
+/* lineio_take of a line of a file being hashed (io->hashing) whose
+ * bytes the caller hashed: h is the hash carried over them. */
+static inline void lineio_take_hashed(lineio *io, size_t n, uint64_t h)
+{
+    io->lineno++;
+    io->pos += n;
+    io->hash = h;
+    io->nhashed += (long long)n;
+    io->hashed = io->pos;
+    if (io->cr < io->pos)
+        io->cr = lineio_find_cr(io->buf, io->pos, io->end);
+}
+
 /* Bytes of the source consumed so far (up to the read position). */
 long long lineio_offset(const lineio *io);
 
