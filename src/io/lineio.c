@@ -15,8 +15,22 @@
 #define LINEIO_CAP (4 * (size_t)FCSIM_MAX_LINE)
 /* Bytes asked of each read: the buffer holds the longest line, but reads
  * this size keep the part of it in use small (each new page of it is a
- * page fault, some 1.2 us on the benchmark machine). */
+ * page fault, 1.2 to 12 us on the benchmark machines, against some 2 us
+ * for a read of 16 KiB from the page cache): 16 KiB for a file's first
+ * MiB, then 64 KiB. */
+#define LINEIO_READ_FIRST ((size_t)1 << 14)
 #define LINEIO_READ ((size_t)1 << 16)
+#define LINEIO_READ_SMALL_UPTO (1LL << 20)
+
+/* The first buffer for a file of `size` bytes (-1: not known): room for a
+ * small file whole (and the read that finds its end), else LINEIO_CAP; a
+ * buffer that fills grows to LINEIO_CAP (refill).  A small one comes from
+ * memory malloc already has, not a fresh mapping. */
+static size_t first_cap(long long size)
+{
+    return size >= 0 && size < (long long)LINEIO_CAP / 2 ? (size_t)size + 64
+                                                          : LINEIO_CAP;
+}
 
 size_t lineio_find_cr(const char *base, size_t from, size_t to)
 {
@@ -116,7 +130,9 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
                        "inside it",
                        what);
     }
-    io->buf = malloc(LINEIO_CAP + 1); /* + the NUL after the data */
+    io->size = S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
+    io->cap = first_cap(io->size);
+    io->buf = malloc(io->cap + 1); /* + the NUL after the data */
     if (!io->buf) {
         close(fd);
         return err_nomem(err, path);
@@ -124,8 +140,6 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
     io->buf[0] = '\0'; /* lineio_peek before the first read */
     io->name = path;
     io->fd = fd;
-    io->cap = LINEIO_CAP;
-    io->size = S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
     io->nul = LINEIO_NO_NUL;
     io->cr = LINEIO_NO_NUL;
     if (S_ISREG(st.st_mode)) {
@@ -160,6 +174,7 @@ long long lineio_offset(const lineio *io)
 static int refill(lineio *io, fcsim_error *err)
 {
     ssize_t n;
+    size_t want;
     if (io->pos > 0) {
         memmove(io->buf, io->buf + io->pos, io->end - io->pos);
         io->end -= io->pos;
@@ -170,10 +185,20 @@ static int refill(lineio *io, fcsim_error *err)
         io->pos = 0;
         io->hashed = 0; /* it was pos: the lines returned are hashed */
     }
+    if (io->cap < LINEIO_CAP && (io->end == io->cap || io->nread > io->size)) {
+        /* a file longer than it was when opened: the full buffer */
+        char *b = realloc(io->buf, LINEIO_CAP + 1);
+        if (!b) {
+            err_nomem(err, io->name);
+            return -1;
+        }
+        io->buf = b;
+        io->cap = LINEIO_CAP;
+    }
+    want = io->nread < LINEIO_READ_SMALL_UPTO ? LINEIO_READ_FIRST : LINEIO_READ;
     do
         n = read(io->fd, io->buf + io->end,
-                 io->cap - io->end < LINEIO_READ ? io->cap - io->end
-                                                 : LINEIO_READ);
+                 io->cap - io->end < want ? io->cap - io->end : want);
     while (n < 0 && errno == EINTR);
     if (n < 0) {
         char text[128];

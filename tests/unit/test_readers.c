@@ -663,3 +663,41 @@ TEST(cycle_rows_in_place_at_the_edges)
         free(lng);
     }
 }
+
+TEST(lineio_buffer_of_a_small_file_grows_with_it)
+{
+    /* opened at 11 bytes (a buffer for those), then 20 000 lines and one
+     * of 1 000 bytes appended before the first read: every line is read,
+     * into the full-size buffer */
+    char path[] = "/tmp/fcsim-test-grow-XXXXXX", longline[1001];
+    lineio io;
+    fcsim_error err;
+    const char *s;
+    size_t len;
+    long i, lines = 0, bad = 0;
+    int fd = mkstemp(path);
+    FILE *f;
+    memset(longline, 'x', 1000);
+    longline[1000] = '\0';
+    CHECK(fd >= 0 && close(fd) == 0 && put_file(path, "0,line0000\n"));
+    CHECK(lineio_open(&io, path, NULL, "cycle", &err) == FCSIM_OK);
+    f = fopen(path, "ab");
+    CHECK(f != NULL);
+    for (i = 1; f && i <= 20000; i++)
+        fprintf(f, "%ld,line%04ld\n", i % 10, i % 10000);
+    CHECK(f && fprintf(f, "%s\n", longline) == 1001 && fclose(f) == 0);
+    while (lineio_next(&io, &s, &len, &err) == 1) {
+        char want[32];
+        snprintf(want, sizeof want, "%ld,line%04ld", lines % 10,
+                 lines % 10000);
+        if (lines == 20001)
+            bad += len != 1000 || memcmp(s, longline, len) != 0;
+        else
+            bad += len != strlen(want) || memcmp(s, want, len) != 0;
+        lines++;
+    }
+    CHECK(lines == 20002 && bad == 0);
+    CHECK(io.cap == 4 * (size_t)FCSIM_MAX_LINE);
+    lineio_close(&io);
+    remove(path);
+}
