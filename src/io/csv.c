@@ -10,10 +10,14 @@
 #include "base/util.h"
 
 #define CSV_TEXT_CAP ((size_t)FCSIM_MAX_LINE + 8)
+/* The copy of the line starts this small and grows with the lines (a
+ * 64 KiB block per table read would take fresh pages of memory). */
+#define CSV_TEXT_FIRST ((size_t)1024)
 
 static fcsim_status csv_init(csv_reader *r, fcsim_error *err)
 {
-    r->text = malloc(CSV_TEXT_CAP);
+    r->text_cap = CSV_TEXT_FIRST;
+    r->text = malloc(r->text_cap);
     if (!r->text) {
         lineio_close(&r->io);
         return err_nomem(err, r->io.name);
@@ -99,12 +103,34 @@ static size_t unquote(csv_reader *r, char *t, size_t i, size_t len,
     return i;
 }
 
+/* Room in r->text for a line of len bytes and its NUL; 0 or -1. */
+static int text_room(csv_reader *r, size_t len, fcsim_error *err)
+{
+    size_t cap = r->text_cap;
+    char *t;
+    if (len < cap)
+        return 0;
+    while (cap <= len)
+        cap = 2 * cap < CSV_TEXT_CAP ? 2 * cap : CSV_TEXT_CAP;
+    if (cap <= len || (t = realloc(r->text, cap)) == NULL) {
+        err_nomem(err, r->io.name);
+        return -1;
+    }
+    r->text = t;
+    r->text_cap = cap;
+    return 0;
+}
+
 /* Split one line into fields, in a copy of the line; 0 or -1. */
 static int split(csv_reader *r, const char *s, size_t len, fcsim_error *err)
 {
-    char *t = r->text;
+    char *t;
     size_t i = 0;
-    int quotes = memchr(s, '"', len) != NULL; /* most lines have none */
+    int quotes;
+    if (text_room(r, len, err) < 0)
+        return -1;
+    t = r->text;
+    quotes = memchr(s, '"', len) != NULL; /* most lines have none */
     memcpy(t, s, len);
     t[len] = '\0';
     r->nfields = 0;

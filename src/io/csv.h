@@ -19,6 +19,7 @@ typedef struct csv_field {
 typedef struct csv_reader {
     lineio io;
     char *text;                   /* unquoted fields, NUL-separated */
+    size_t text_cap;              /* bytes at text */
     csv_field field[FCSIM_MAX_FIELDS];
     size_t nfields;
     long line;                    /* line of the current record */

@@ -34,7 +34,25 @@ typedef struct ini_state {
     lineio *io;
     char section[INI_NAME_MAX + 1];
     char *scratch; /* key and value of the current line */
+    size_t scratch_cap;
 } ini_state;
+
+/* Room for n bytes at st->scratch (grown with the lines: most are
+ * short); 0 or -1. */
+static int scratch_room(ini_state *st, size_t n, fcsim_error *err)
+{
+    char *p;
+    if (n <= st->scratch_cap)
+        return 0;
+    p = realloc(st->scratch, n > 2 * st->scratch_cap ? n : 2 * st->scratch_cap);
+    if (!p) {
+        err_nomem(err, st->io->name);
+        return -1;
+    }
+    st->scratch = p;
+    st->scratch_cap = n > 2 * st->scratch_cap ? n : 2 * st->scratch_cap;
+    return 0;
+}
 
 static int syntax(const ini_state *st, long col, const char *msg,
                   fcsim_error *err)
@@ -112,6 +130,8 @@ static int parse_pair(ini_state *st, const char *s, size_t i, size_t len,
         ve = comment_start(s, vb, len);
         trim(s, &vb, &ve);
     }
+    if (scratch_room(st, (ke - kb) + (ve - vb) + 2, err) < 0)
+        return -1;
     memcpy(st->scratch, s + kb, ke - kb);
     st->scratch[ke - kb] = '\0';
     memcpy(st->scratch + (ke - kb) + 1, s + vb, ve - vb);
@@ -131,7 +151,8 @@ int ini_parse(lineio *io, ini_handler handler, void *user, fcsim_error *err)
     int rc = 0;
     st.io = io;
     st.section[0] = '\0';
-    st.scratch = malloc((size_t)FCSIM_MAX_LINE + 2);
+    st.scratch_cap = 256;
+    st.scratch = malloc(st.scratch_cap);
     if (!st.scratch) {
         err_nomem(err, io->name);
         return -1;

@@ -701,3 +701,56 @@ TEST(lineio_buffer_of_a_small_file_grows_with_it)
     lineio_close(&io);
     remove(path);
 }
+
+/* ini items: the key and the length and last byte of the value. */
+typedef struct long_seen {
+    size_t len;
+    char last, key[16];
+} long_seen;
+
+static int long_record(void *user, const ini_item *it, fcsim_error *err)
+{
+    long_seen *s = user;
+    (void)err;
+    if (it->key) {
+        s->len = strlen(it->value);
+        s->last = s->len ? it->value[s->len - 1] : 0;
+        snprintf(s->key, sizeof s->key, "%s", it->key);
+    }
+    return 0;
+}
+
+TEST(csv_and_ini_copies_grow_with_the_lines)
+{
+    /* lines of 1 000 to 65 536 bytes after short ones: fields and values
+     * whole (the copies start small) */
+    static const size_t lens[] = {10, 1000, 5000, 65000};
+    size_t k;
+    for (k = 0; k < sizeof lens / sizeof lens[0]; k++) {
+        size_t n = lens[k], m;
+        char *t = malloc(n + 64);
+        csv_reader r;
+        fcsim_error err;
+        long_seen s = {0, 0, ""};
+        CHECK(t != NULL);
+        if (!t)
+            continue;
+        m = (size_t)snprintf(t, 64, "a,b\n1,2\n\"x");
+        memset(t + m, 'y', n);
+        m += n;
+        m += (size_t)snprintf(t + m, 64, "z\",3\n");
+        CHECK(csv_open_buffer(&r, t, m, "t.csv", &err) == FCSIM_OK);
+        CHECK(csv_next(&r, &err) == 1 && csv_next(&r, &err) == 1);
+        CHECK(csv_next(&r, &err) == 1 && r.nfields == 2 &&
+              r.field[0].len == n + 2 && r.field[0].s[n + 1] == 'z' &&
+              strcmp(r.field[1].s, "3") == 0);
+        csv_close(&r);
+        m = (size_t)snprintf(t, 64, "[s]\nk = 1\nlong = x");
+        memset(t + m, 'y', n);
+        m += n;
+        t[m] = '\0';
+        CHECK(ini_parse_string(t, "v.ini", long_record, &s, &err) == 0 &&
+              strcmp(s.key, "long") == 0 && s.len == n + 1 && s.last == 'y');
+        free(t);
+    }
+}
