@@ -363,35 +363,30 @@ int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
 /* ------------------------------------------------------------------ */
 
 /* Rows the whole source is expected to hold, from the n rows read so far
- * and the bytes they took (a sixteenth more, and 64); 0 when its size is
- * not known. */
+ * and the bytes they took (a sixteenth more, and 64), but no more than the
+ * rest of it could hold (a row has at least width + 2 bytes: two digits,
+ * the commas and a newline); 0 when its size is not known. */
 static size_t estimate_rows(const cycle_reader *r, size_t n)
 {
     long long size = r->csv.io.size, done = lineio_offset(&r->csv.io);
-    double est;
-    if (size < 0 || done <= 0)
+    double est, most;
+    if (size < 0 || done <= 0 || done > size)
         return 0;
     est = (double)n * (double)size / (double)done * 1.0625 + 64;
+    most = (double)n + (double)(size - done) / (double)(r->width + 2) + 1;
+    if (est > most)
+        est = most;
     return est < (double)(SIZE_MAX / sizeof(cycle_row)) ? (size_t)est : 0;
 }
 
-/* Room for more than c->n rows: the first 1 024 rows in a small block,
- * then room for the rows the file's size predicts (at least a quarter
- * more), on huge pages when large (io/hugemem.h: a page fault per 36 rows
- * otherwise); 0 or -1 when out of memory. */
-static int grow_rows(const cycle_reader *r, fcsim_cycle *c, size_t *cap)
+/* Room for ncap rows at c->rows (c->n of them kept), on huge pages when
+ * large; the new array, or NULL when out of memory (c->rows kept). */
+static cycle_row *resize_rows(fcsim_cycle *c, size_t cap, size_t ncap)
 {
-    size_t est = estimate_rows(r, c->n), ncap;
     cycle_row *rows;
-    if (*cap == 0)
-        ncap = 1024;
-    else if (est > *cap + *cap / 4)
-        ncap = est;
-    else if (*cap <= SIZE_MAX / sizeof *rows / 2)
-        ncap = 2 * *cap;
-    else
-        return -1;
-    if (*cap == 1024 && ncap * sizeof *rows >= HUGEMEM_MIN) {
+    if (ncap > SIZE_MAX / sizeof *rows)
+        return NULL;
+    if (cap == 1024 && ncap * sizeof *rows >= HUGEMEM_MIN) {
         rows = hugemem_alloc(ncap * sizeof *rows); /* aligned: a fresh block */
         if (rows) {
             memcpy(rows, c->rows, c->n * sizeof *rows);
@@ -401,6 +396,30 @@ static int grow_rows(const cycle_reader *r, fcsim_cycle *c, size_t *cap)
         rows = realloc(c->rows, ncap * sizeof *rows);
         if (rows)
             hugemem_advise(rows, ncap * sizeof *rows);
+    }
+    return rows;
+}
+
+/* Room for more than c->n rows: the first 1 024 rows in a small block,
+ * then room for the rows the file's size predicts (at least a quarter
+ * more), on huge pages when large (io/hugemem.h: a page fault per 36 rows
+ * otherwise), or twice the room when that cannot be had; 0 or -1 when out
+ * of memory. */
+static int grow_rows(const cycle_reader *r, fcsim_cycle *c, size_t *cap)
+{
+    size_t est = estimate_rows(r, c->n), ncap;
+    cycle_row *rows = NULL;
+    if (*cap == 0)
+        ncap = 1024;
+    else if (est > *cap + *cap / 4)
+        ncap = est;
+    else
+        ncap = 2 * *cap;
+    if (ncap > *cap)
+        rows = resize_rows(c, *cap, ncap);
+    if (!rows && ncap != 2 * *cap && *cap > 0) { /* the estimate's room */
+        ncap = 2 * *cap;
+        rows = ncap > *cap ? resize_rows(c, *cap, ncap) : NULL;
     }
     if (!rows)
         return -1;
