@@ -2,12 +2,15 @@
 #include "io/cycle.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/err.h"
+#include "base/hash.h"
 #include "base/num.h"
 #include "base/util.h"
+#include "io/hugemem.h"
 
 #define COL_NAME(id, name, unit, req, lo, hi, hint, help) name,
 #define COL_REQUIRED(id, name, unit, req, lo, hi, hint, help) req,
@@ -56,6 +59,7 @@ static fcsim_status read_header(cycle_reader *r, fcsim_error *err)
         return err->status;
     }
     r->width = r->csv.nfields;
+    r->in_place = 0;
     {
         size_t f;
         int c;
@@ -193,13 +197,12 @@ static inline void build_row(cycle_reader *r, const double *v, char gear,
 }
 
 /* Scan one field of the fast path at *pp; 0 when the line needs the
- * general path. */
-static int fast_field(const cycle_reader *r, int c, const char **pp,
-                      const char *end, double *v, char *gear)
+ * general path.  Every scan stops at '\r', '\n' or a NUL. */
+static inline int fast_field(int c, const char **pp, double *v, char *gear)
 {
     const char *p = *pp;
     if (c == CC_GEAR) {
-        if (p < end && *p != ',' && !util_is_blank(*p)) {
+        if ((unsigned char)*p > ' ' && *p != ',') { /* not empty */
             char g = (char)(*p & ~0x20);
             if (g != 'F' && g != 'R' && g != 'N')
                 return 0;
@@ -207,57 +210,105 @@ static int fast_field(const cycle_reader *r, int c, const char **pp,
             p++;
         }
     } else if (c >= 0) {
-        if (!num_scan_fast(p, &v[c], &p) || /* stops at *end at the latest */
-            !in_range(c, v[c]))
+        if (!num_scan_fast(p, &v[c], &p) || !in_range(c, v[c]))
             return 0;
     } else { /* a comment column: up to the comma, unless quoted */
-        while (p < end && *p != ',' && *p != '"')
+        while (*p != ',' && *p != '"' && *p != '\n' && *p != '\r' &&
+               *p != '\0')
             p++;
-        if (p < end && *p == '"')
+        if (*p == '"')
             return 0;
     }
-    (void)r;
     *pp = p;
     return 1;
 }
 
-/* The common row: no quotes, short plain numbers, every value within its
- * column's range, checked as it is read (a
- * quote stops a number or a gear, so such a line takes the general path).
- * The line is followed by '\r', '\n' or a NUL (lineio_next), which
- * ends every scan; the separator checks keep them inside the line.
- * Reads it straight from the line into *row; 1, or 0 when the general
- * path must parse the line (and report its errors). */
+/* The common row at s: no quotes, short plain numbers, every value within
+ * its column's range, checked as it is read (a quote stops a number or a
+ * gear, so such a line takes the general path), into v[CC_*] (absent
+ * columns as in r->absent), *gear and *lift_col.  The byte after the last
+ * field and its blanks, which the caller checks is the line's end; NULL
+ * when the general path must read the line (and report its errors).
+ * Every scan stops at '\r', '\n' or a NUL, and one of them ends s.
+ * With h, the bytes before the one returned are hashed into *h (FNV-1a)
+ * a field at a time, so that the hash's serial chain overlaps the parsing
+ * of the next field rather than stalling the row after it. */
+static inline const char *scan_row(const cycle_reader *r, const char *s,
+                                   double *v, char *gear, int *lift_col,
+                                   uint64_t *h)
+{
+    const char *p = s, *q = s;
+    size_t f;
+    memcpy(v, r->absent, sizeof(double) * CC_N);
+    *gear = 0;
+    *lift_col = 0;
+    for (f = 0;; f++) {
+        int c = r->fieldcol[f];
+        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
+            p++; /* the terminators are not blanks */
+        if (c == CC_LIFT)
+            *lift_col = (int)(p - s) + 1;
+        if (!fast_field(c, &p, v, gear))
+            return NULL;
+        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
+            p++;
+        if (h) {
+            *h = hash_fnv1a64_inline(*h, q, (size_t)(p - q));
+            q = p;
+        }
+        if (f + 1 == r->width)
+            return p;
+        if (*p != ',')
+            return NULL;
+        p++;
+    }
+}
+
+/* The fast path for the line s[0..len) that lineio_next returned (followed
+ * by '\r', '\n' or a NUL); 1 with *row, or 0. */
 static int fast_row(cycle_reader *r, const char *s, size_t len,
                     cycle_row *row)
 {
-    const char *p = s, *end = s + len;
     double v[CC_N];
-    char gear = 0;
-    long lift_col = 0;
-    size_t f;
-    memcpy(v, r->absent, sizeof v);
-    for (f = 0; f < r->width; f++) {
-        int c = r->fieldcol[f];
-        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
-            p++; /* *end is not a blank; digits, signs, commas > ' ' */
-        if (c == CC_LIFT)
-            lift_col = (long)(p - s) + 1;
-        if (!fast_field(r, c, &p, end, v, &gear))
-            return 0;
-        while ((unsigned char)*p <= ' ' && util_is_blank(*p))
-            p++;
-        if (f + 1 < r->width) {
-            if (*p != ',') /* nor a comma */
-                return 0;
-            p++;
-        } else if (p != end) {
-            return 0;
-        }
-    }
-    if (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S))
+    char gear;
+    int lift_col;
+    if (scan_row(r, s, v, &gear, &lift_col, NULL) != s + len ||
+        (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
         return 0;
-    build_row(r, v, gear, (int)lift_col, row);
+    build_row(r, v, gear, lift_col, row);
+    return 1;
+}
+
+/* The fast path on the line in place at the reader's position
+ * (lineio_peek), consumed when it reads: 1 with *row, or 0 when the line
+ * must come from lineio_next (a comment, a blank line, a line at the end
+ * of the block read or of the source, one the fast path does not read). */
+static int fast_row_in_place(cycle_reader *r, cycle_row *row)
+{
+    lineio *io = &r->csv.io;
+    const char *s = lineio_peek(io), *e, *end;
+    double v[CC_N];
+    char gear;
+    int lift_col;
+    uint64_t h = io->hash;
+    if (!s)
+        return 0;
+    e = io->hashing ? scan_row(r, s, v, &gear, &lift_col, &h)
+                    : scan_row(r, s, v, &gear, &lift_col, NULL);
+    if (!e)
+        return 0;
+    end = *e == '\r' ? e + 1 : e; /* the '\n' */
+    if (*end != '\n' || (size_t)(e - s) > (size_t)FCSIM_MAX_LINE ||
+        (r->have_prev && !(v[CC_TIME] - r->prev_t >= MIN_STEP_S)))
+        return 0;
+    if (io->hashing) /* the fields' bytes are in h: the terminator */
+        lineio_take_hashed(io, (size_t)(end + 1 - s),
+                           hash_fnv1a64_inline(h, e, (size_t)(end + 1 - e)));
+    else
+        lineio_take(io, (size_t)(end + 1 - s));
+    r->csv.line = io->lineno;
+    r->in_place++;
+    build_row(r, v, gear, lift_col, row);
     return 1;
 }
 
@@ -291,14 +342,16 @@ static int slow_row(cycle_reader *r, cycle_row *row, fcsim_error *err)
 
 int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
 {
-    const char *s;
-    size_t len;
-    int got = csv_next_line(&r->csv, &s, &len, err);
-    if (got <= 0)
-        return got;
-    if (!fast_row(r, s, len, row) &&
-        (csv_split(&r->csv, s, len, err) < 0 || slow_row(r, row, err) < 0))
-        return -1;
+    if (!fast_row_in_place(r, row)) {
+        const char *s;
+        size_t len;
+        int got = csv_next_line(&r->csv, &s, &len, err);
+        if (got <= 0)
+            return got;
+        if (!fast_row(r, s, len, row) &&
+            (csv_split(&r->csv, s, len, err) < 0 || slow_row(r, row, err) < 0))
+            return -1;
+    }
     r->have_prev = 1;
     r->prev_t = row->t;
     r->prev_line = row->line;
@@ -308,6 +361,72 @@ int cycle_reader_next(cycle_reader *r, cycle_row *row, fcsim_error *err)
 /* ------------------------------------------------------------------ */
 /* Whole cycles in memory                                               */
 /* ------------------------------------------------------------------ */
+
+/* Rows the whole source is expected to hold, from the n rows read so far
+ * and the bytes they took (a sixteenth more, and 64), but no more than the
+ * rest of it could hold (a row has at least width + 2 bytes: two digits,
+ * the commas and a newline); 0 when its size is not known. */
+static size_t estimate_rows(const cycle_reader *r, size_t n)
+{
+    long long size = r->csv.io.size, done = lineio_offset(&r->csv.io);
+    double est, most;
+    if (size < 0 || done <= 0 || done > size)
+        return 0;
+    est = (double)n * (double)size / (double)done * 1.0625 + 64;
+    most = (double)n + (double)(size - done) / (double)(r->width + 2) + 1;
+    if (est > most)
+        est = most;
+    return est < (double)(SIZE_MAX / sizeof(cycle_row)) ? (size_t)est : 0;
+}
+
+/* Room for ncap rows at c->rows (c->n of them kept), on huge pages when
+ * large; the new array, or NULL when out of memory (c->rows kept). */
+static cycle_row *resize_rows(fcsim_cycle *c, size_t cap, size_t ncap)
+{
+    cycle_row *rows;
+    if (ncap > SIZE_MAX / sizeof *rows)
+        return NULL;
+    if (cap == 1024 && ncap * sizeof *rows >= HUGEMEM_MIN) {
+        rows = hugemem_alloc(ncap * sizeof *rows); /* aligned: a fresh block */
+        if (rows) {
+            memcpy(rows, c->rows, c->n * sizeof *rows);
+            free(c->rows);
+        }
+    } else {
+        rows = realloc(c->rows, ncap * sizeof *rows);
+        if (rows)
+            hugemem_advise(rows, ncap * sizeof *rows);
+    }
+    return rows;
+}
+
+/* Room for more than c->n rows: the first 1 024 rows in a small block,
+ * then room for the rows the file's size predicts (at least a quarter
+ * more), on huge pages when large (io/hugemem.h: a page fault per 36 rows
+ * otherwise), or twice the room when that cannot be had; 0 or -1 when out
+ * of memory. */
+static int grow_rows(const cycle_reader *r, fcsim_cycle *c, size_t *cap)
+{
+    size_t est = estimate_rows(r, c->n), ncap;
+    cycle_row *rows = NULL;
+    if (*cap == 0)
+        ncap = 1024;
+    else if (est > *cap + *cap / 4)
+        ncap = est;
+    else
+        ncap = 2 * *cap;
+    if (ncap > *cap)
+        rows = resize_rows(c, *cap, ncap);
+    if (!rows && ncap != 2 * *cap && *cap > 0) { /* the estimate's room */
+        ncap = 2 * *cap;
+        rows = ncap > *cap ? resize_rows(c, *cap, ncap) : NULL;
+    }
+    if (!rows)
+        return -1;
+    c->rows = rows;
+    *cap = ncap;
+    return 0;
+}
 
 static fcsim_status drain(cycle_reader *r, const char *name,
                           fcsim_cycle **out, fcsim_error *err)
@@ -330,18 +449,17 @@ static fcsim_status drain(cycle_reader *r, const char *name,
     if (!c->name)
         goto nomem;
     for (;;) {
-        if (c->n == cap) {
-            size_t ncap = cap ? 2 * cap : 1024;
-            cycle_row *rows = realloc(c->rows, ncap * sizeof *rows);
-            if (!rows)
-                goto nomem;
-            c->rows = rows;
-            cap = ncap;
-        }
+        if (c->n == cap && grow_rows(r, c, &cap) < 0)
+            goto nomem;
         got = cycle_reader_next(r, &c->rows[c->n], err);
         if (got <= 0)
             break;
         c->n++;
+    }
+    if (cap - c->n > 4096) { /* give back the estimate's untouched rest */
+        cycle_row *rows = realloc(c->rows, c->n * sizeof *rows);
+        if (rows)
+            c->rows = rows;
     }
     if (got == 0 && c->n < 2)
         err_set(err, FCSIM_EINPUT, name, c->n ? c->rows[0].line : 0, 0,

@@ -15,11 +15,24 @@
 #define LINEIO_CAP (4 * (size_t)FCSIM_MAX_LINE)
 /* Bytes asked of each read: the buffer holds the longest line, but reads
  * this size keep the part of it in use small (each new page of it is a
- * page fault, some 1.2 us on the benchmark machine). */
+ * page fault, 1.2 to 12 us on the benchmark machines, against some 2 us
+ * for a read of 16 KiB from the page cache): 16 KiB for a file's first
+ * MiB, then 64 KiB. */
+#define LINEIO_READ_FIRST ((size_t)1 << 14)
 #define LINEIO_READ ((size_t)1 << 16)
+#define LINEIO_READ_SMALL_UPTO (1LL << 20)
 
-/* Offset in base of the first '\r' in [from, to), or LINEIO_NO_NUL. */
-static size_t find_cr(const char *base, size_t from, size_t to)
+/* The first buffer for a file of `size` bytes (-1: not known): room for a
+ * small file whole (and the read that finds its end), else LINEIO_CAP; a
+ * buffer that fills grows to LINEIO_CAP (refill).  A small one comes from
+ * memory malloc already has, not a fresh mapping. */
+static size_t first_cap(long long size)
+{
+    return size >= 0 && size < (long long)LINEIO_CAP / 2 ? (size_t)size + 64
+                                                          : LINEIO_CAP;
+}
+
+size_t lineio_find_cr(const char *base, size_t from, size_t to)
 {
     const char *p = from < to ? memchr(base + from, '\r', to - from) : NULL;
     return p ? (size_t)(p - base) : LINEIO_NO_NUL;
@@ -40,7 +53,10 @@ void lineio_open_buffer(lineio *io, const char *data, size_t len,
         if (z)
             io->nul = (size_t)(z - io->mem);
     }
-    io->cr = find_cr(io->mem, 0, io->mem_len);
+    io->cr = lineio_find_cr(io->mem, 0, io->mem_len);
+    io->mem_scan = io->mem_len;
+    while (io->mem_scan > 0 && io->mem[io->mem_scan - 1] != '\n')
+        io->mem_scan--;
 }
 
 /* The text of errno value e in buf (strerror_r: strerror may share one
@@ -114,15 +130,16 @@ fcsim_status lineio_open(lineio *io, const char *path, const fcsim_memfs *fs,
                        "inside it",
                        what);
     }
-    io->buf = malloc(LINEIO_CAP + 1); /* + the NUL after the data */
+    io->size = S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
+    io->cap = first_cap(io->size);
+    io->buf = malloc(io->cap + 1); /* + the NUL after the data */
     if (!io->buf) {
         close(fd);
         return err_nomem(err, path);
     }
+    io->buf[0] = '\0'; /* lineio_peek before the first read */
     io->name = path;
     io->fd = fd;
-    io->cap = LINEIO_CAP;
-    io->size = S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
     io->nul = LINEIO_NO_NUL;
     io->cr = LINEIO_NO_NUL;
     if (S_ISREG(st.st_mode)) {
@@ -147,10 +164,17 @@ void lineio_close(lineio *io)
     io->tail = NULL;
 }
 
+long long lineio_offset(const lineio *io)
+{
+    return io->fd < 0 ? (long long)io->mem_pos
+                      : io->nread - (long long)(io->end - io->pos);
+}
+
 /* Refill the file buffer; -1 on read error. */
 static int refill(lineio *io, fcsim_error *err)
 {
     ssize_t n;
+    size_t want;
     if (io->pos > 0) {
         memmove(io->buf, io->buf + io->pos, io->end - io->pos);
         io->end -= io->pos;
@@ -161,10 +185,20 @@ static int refill(lineio *io, fcsim_error *err)
         io->pos = 0;
         io->hashed = 0; /* it was pos: the lines returned are hashed */
     }
+    if (io->cap < LINEIO_CAP && (io->end == io->cap || io->nread > io->size)) {
+        /* a file longer than it was when opened: the full buffer */
+        char *b = realloc(io->buf, LINEIO_CAP + 1);
+        if (!b) {
+            err_nomem(err, io->name);
+            return -1;
+        }
+        io->buf = b;
+        io->cap = LINEIO_CAP;
+    }
+    want = io->nread < LINEIO_READ_SMALL_UPTO ? LINEIO_READ_FIRST : LINEIO_READ;
     do
         n = read(io->fd, io->buf + io->end,
-                 io->cap - io->end < LINEIO_READ ? io->cap - io->end
-                                                 : LINEIO_READ);
+                 io->cap - io->end < want ? io->cap - io->end : want);
     while (n < 0 && errno == EINTR);
     if (n < 0) {
         char text[128];
@@ -180,22 +214,11 @@ static int refill(lineio *io, fcsim_error *err)
             io->nul = (size_t)(z - io->buf);
     }
     if (n > 0 && io->cr == LINEIO_NO_NUL) /* likewise */
-        io->cr = find_cr(io->buf, io->end, io->end + (size_t)n);
+        io->cr = lineio_find_cr(io->buf, io->end, io->end + (size_t)n);
     io->end += (size_t)n;
+    io->nread += n;
     io->buf[io->end] = '\0'; /* ends an unterminated last line */
     return 0;
-}
-
-/* The hash carried over the bytes up to the read position: each line as
- * it is returned (the simulation of the rows before it overlaps). */
-static inline void hash_to_pos(lineio *io)
-{
-    if (io->hashing) {
-        io->hash = hash_fnv1a64_inline(io->hash, io->buf + io->hashed,
-                                       io->pos - io->hashed);
-        io->nhashed += (long long)(io->pos - io->hashed);
-        io->hashed = io->pos;
-    }
 }
 
 /* Find the next raw line (terminator excluded); 1, 0 at end, -1 error. */
@@ -221,7 +244,7 @@ static int next_raw(lineio *io, const char **line, size_t *len,
             *line = start;
             *len = (size_t)(p - start);
             io->pos += *len + 1;
-            hash_to_pos(io);
+            lineio_hash_to_pos(io);
             return 1;
         }
         if (io->at_eof) {
@@ -230,7 +253,7 @@ static int next_raw(lineio *io, const char **line, size_t *len,
             *line = start;
             *len = rest;
             io->pos = io->end;
-            hash_to_pos(io);
+            lineio_hash_to_pos(io);
             return 1;
         }
         if (rest > (size_t)FCSIM_MAX_LINE + 1) {
@@ -271,8 +294,8 @@ static int line_has_cr(lineio *io, const char *line, size_t len)
     base = io->fd < 0 ? io->mem : io->buf;
     if (io->cr >= (size_t)(line - base) + len)
         return 0;
-    io->cr = io->fd < 0 ? find_cr(base, io->mem_pos, io->mem_len)
-                        : find_cr(base, io->pos, io->end); /* the next one */
+    io->cr = io->fd < 0 ? lineio_find_cr(base, io->mem_pos, io->mem_len)
+                        : lineio_find_cr(base, io->pos, io->end); /* the next one */
     return 1;
 }
 
