@@ -10,8 +10,20 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "fcsim.h"
+
 extern int check_failures; /* failures in the running test */
 extern int check_count;    /* checks the running test made; 0 fails it */
+
+/* The steps a step callback is handed, in order: unit_keep_step appends
+ * to a unit_steps (zeroed first; free(.s) after); it returns 1, which
+ * stops the run, when out of memory. */
+typedef struct unit_steps {
+    fcsim_step *s;
+    size_t n, cap;
+} unit_steps;
+
+int unit_keep_step(void *user, const fcsim_step *s);
 
 #define TEST(name) void test_##name(void)
 

@@ -1,11 +1,27 @@
 /* main.c -- runs every unit test listed in tests.def; a test fails when a
  * check fails or when it makes no check. */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "check.h"
 
 int check_failures;
 int check_count;
+
+int unit_keep_step(void *user, const fcsim_step *s)
+{
+    unit_steps *k = user;
+    if (k->n == k->cap) {
+        size_t cap = k->cap ? 2 * k->cap : 256;
+        fcsim_step *p = realloc(k->s, cap * sizeof *p);
+        if (!p)
+            return 1;
+        k->s = p;
+        k->cap = cap;
+    }
+    k->s[k->n++] = *s;
+    return 0;
+}
 
 #define T(name) void test_##name(void);
 #include "tests.def"

@@ -187,25 +187,8 @@ TEST(xmlcheck_accepts_and_rejects)
 /* Per-step CSV                                                         */
 /* ------------------------------------------------------------------ */
 
-typedef struct steps {
-    fcsim_step *s;
-    size_t n, cap;
-} steps;
-
-static int keep_step(void *user, const fcsim_step *st)
-{
-    steps *k = user;
-    if (k->n == k->cap) {
-        size_t cap = k->cap ? 2 * k->cap : 256;
-        fcsim_step *p = realloc(k->s, cap * sizeof *p);
-        if (!p)
-            return 1;
-        k->s = p;
-        k->cap = cap;
-    }
-    k->s[k->n++] = *st;
-    return 0;
-}
+typedef unit_steps steps; /* check.h */
+#define keep_step unit_keep_step
 
 /* The reference run's steps, in memory. */
 static int reference_steps(steps *k, fcsim_summary *sum)

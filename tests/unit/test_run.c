@@ -876,26 +876,7 @@ TEST(summary_header_is_the_first_line_of_a_summary)
     }
 }
 
-/* All the steps of a run, for comparing two runs step by step. */
-typedef struct all_steps {
-    fcsim_step *s;
-    size_t n, cap;
-} all_steps;
-
-static int keep_step(void *user, const fcsim_step *s)
-{
-    all_steps *a = user;
-    if (a->n == a->cap) {
-        size_t cap = a->cap ? 2 * a->cap : 1024;
-        fcsim_step *p = realloc(a->s, cap * sizeof *p);
-        if (!p)
-            return 1;
-        a->s = p;
-        a->cap = cap;
-    }
-    a->s[a->n++] = *s;
-    return 0;
-}
+typedef unit_steps all_steps; /* check.h: all the steps of a run */
 
 /* Run vehicle v on cycle path with the loop switches flags (simtest.h)
  * into *a and *s; FCSIM_OK or the run's status. */
@@ -906,7 +887,7 @@ static fcsim_status run_with(const fcsim_vehicle *v, const char *path,
     fcsim_status st;
     a->n = 0;
     simtest_flags = flags;
-    st = fcsim_run_file(v, path, keep_step, a, s, &err);
+    st = fcsim_run_file(v, path, unit_keep_step, a, s, &err);
     simtest_flags = 0;
     return st;
 }
