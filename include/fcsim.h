@@ -745,9 +745,9 @@ typedef struct fcsim_sensitivity_result {
     size_t count;             /* items, as many as keys were given        */
     size_t perturbed;         /* items[0..perturbed) are the perturbed
                                  keys by decreasing |elasticity| (equal
-                                 ones, to 1e-12 relative, by key); the
-                                 left-out keys follow in the order they
-                                 were given                             */
+                                 ones, to 40 significant bits, by key);
+                                 the left-out keys follow in the order
+                                 they were given                        */
     fcsim_sensitivity_item *items;
 } fcsim_sensitivity_result;
 

@@ -168,15 +168,23 @@ static fcsim_status collect(fcsim_sensitivity_result *r,
     return FCSIM_OK;
 }
 
-/* By decreasing |elasticity|, then by key: elasticities equal to 1e-12
- * relative count as equal, so that the order does not turn on the
- * rounding of the runs (fuel density and peak efficiency both give
- * -1.0025 on the reference truck). */
+/* |e| rounded to 40 significant bits (about 12 digits): the sort key,
+ * so that elasticities equal but for the runs' rounding (fuel density
+ * and peak efficiency both give -1.0025 on the reference truck) sort
+ * by key, and equality stays transitive as qsort needs. */
+static double rank_key(double e)
+{
+    int ex;
+    double m = frexp(fabs(e), &ex);
+    return isfinite(m) ? ldexp(nearbyint(ldexp(m, 40)), ex - 40) : fabs(e);
+}
+
+/* By decreasing rank_key, then by key. */
 static int cmp_item(const void *a, const void *b)
 {
     const fcsim_sensitivity_item *x = a, *y = b;
-    double dx = fabs(x->elasticity), dy = fabs(y->elasticity);
-    if (dx != dy && !(fabs(dx - dy) <= 1e-12 * (dx > dy ? dx : dy)))
+    double dx = rank_key(x->elasticity), dy = rank_key(y->elasticity);
+    if (dx != dy)
         return dx < dy ? 1 : -1;
     return strcmp(x->key, y->key);
 }

@@ -760,10 +760,13 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
     }
     x = simtest_flags & SIMTEST_BRACKETED ? NAN
                                           : solve_cells(t, sgn, a, fa, b, fb);
-    for (k = 0; k < 4; k++) {
+    for (k = 0; k < 4 && x == x; k++) {
         x += (b > x ? 1 : -1) * 0.45 * SPEED_TOL * x;
-        if (!(x > lo && x < hi))
-            break;
+        if (!(x > lo && x < hi)) { /* past b: the root lies within a
+                                      step of it, and b is feasible */
+            loads_at(r, iv, b);
+            return;
+        }
         loads_at(r, iv, x);
         fx = solved_excess(r, iv, sgn, x);
         if (fx == 0 || (fx > 0) == (fb > 0))
@@ -790,7 +793,8 @@ static void step_engine_speed(run *r, interval *iv)
     if (f < 0 && n_dem > n0) { /* cannot run up that fast */
         trial_prepare(r, iv, &t);
         f_lo = trial_surplus(&t, n0);
-        if (f_lo <= 0) { /* not even the last speed: stays overloaded */
+        if (f_lo < 0) { /* not even the last speed: stays overloaded (at
+                           exactly full load it holds it: the solve's b) */
             loads_at(r, iv, n0);
             iv->flags |= FCSIM_FLAG_OVERLOAD;
             return;
@@ -843,6 +847,13 @@ static void step_engine(run *r, interval *iv)
     r->n_prev = iv->n_e;
 }
 
+/* a and b are the same double, bit for bit (-0 is not 0: a measured
+ * hydraulic power of -0 kW is passed on as -0). */
+static int same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
 /* The inputs of the engine side of standing interval iv, compared with
  * those st was taken at: the same mode, speed (the demand, which is also
  * the last interval's speed: no inertia torque), lift, steer and measured
@@ -853,8 +864,8 @@ static int standing_same(const run *r, const cycle_row *b,
 {
     return st->valid && iv->standing && iv->mode == st->mode &&
            iv->n_e == st->n_e && r->n_prev == st->n_e &&
-           b->lift == st->lift && b->steer == st->steer &&
-           (!r->has_hyd || b->hyd_kw == st->hyd_in);
+           same_bits(b->lift, st->lift) && same_bits(b->steer, st->steer) &&
+           (!r->has_hyd || same_bits(b->hyd_kw, st->hyd_in));
 }
 
 /* A standing interval whose engine-side inputs repeat the last standing

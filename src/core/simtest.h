@@ -7,7 +7,9 @@
 
 enum {
     SIMTEST_BRACKETED = 1, /* the engine-speed solve by the bracketed
-                              search alone (no cells) */
+                              search alone (no cells; from the bare
+                              bracket, not the previous version's
+                              closed-form first guess) */
     SIMTEST_NO_REPEAT = 2  /* no standing interval takes the last one's
                               engine side */
 };

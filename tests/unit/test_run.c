@@ -943,16 +943,63 @@ TEST(run_solve_by_cells_equals_the_bracketed_search)
     free(b.s);
 }
 
+/* Without engine inertia, a truck lifting at a standstill in gear with
+ * the lift speed set above what full load allows lugs at the speed
+ * where full load carries the stalled converter and the pump; the next
+ * intervals start there, at exactly full load or a rounding off it: the
+ * engine holds that speed, feasible (the flow is delivered), in every
+ * interval -- it used to be flagged overload when the rounding fell
+ * below (found in review: 5 of 6 intervals, depending on the last bit),
+ * and the cells' solve and the bracketed search agree on it. */
+TEST(run_lugging_without_inertia_is_not_overload)
+{
+    static const char cyc[] = "time_s,speed_kmh,gear,lift_mps\n0,0,F,0\n"
+                              "0.25,0,F,0.2\n0.5,0,F,0.2\n0.75,0,F,0.2\n"
+                              "1,0,F,0.2\n1.25,0,F,0.2\n1.5,0,F,0.2\n";
+    char path[] = "/tmp/fcsim-test-XXXXXX";
+    all_steps a, b;
+    fcsim_summary sa, sb;
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    size_t i;
+    FILE *f;
+    int fd = mkstemp(path);
+    memset(&a, 0, sizeof a);
+    memset(&b, 0, sizeof b);
+    f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    CHECK(f && fputs(cyc, f) >= 0 && fclose(f) == 0);
+    CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_set(v, "engine.inertia_kgm2=0", NULL, &err) ==
+          FCSIM_OK);
+    CHECK(run_with(v, path, 0, &a, &sa) == FCSIM_OK);
+    CHECK(run_with(v, path, SIMTEST_BRACKETED, &b, &sb) == FCSIM_OK);
+    CHECK(a.n == 6 && b.n == 6);
+    for (i = 1; i < a.n && i < b.n; i++) {
+        CHECK(a.s[i].flags == 0 && b.s[i].flags == 0);
+        CHECK(a.s[i].engine_rpm < 2100); /* below the lift_rpm asked */
+        CHECK_REL(a.s[i].engine_rpm, a.s[1].engine_rpm, 1e-11);
+        CHECK_REL(a.s[i].engine_rpm, b.s[i].engine_rpm, 1e-11);
+    }
+    CHECK(sa.infeasible_steps == 0 && sb.infeasible_steps == 0);
+    unlink(path);
+    fcsim_vehicle_free(v);
+    free(a.s);
+    free(b.s);
+}
+
 /* A standing interval whose engine-side inputs repeat the last one's
  * takes its results: the run is the same bits with and without that
  * shortcut, every step and the summary (the reference truck on the 1.7 m
  * cycle, and with a measured hydraulic-power column). */
 TEST(run_standing_repeat_is_exact)
 {
+    /* (a measured -0 kW after 0 kW is passed on as -0, not as the last
+     * interval's +0: found in review) */
     static const char hyd[] = "time_s,speed_kmh,lift_mps,hyd_kw\n"
-                              "0,0,0,1\n1,0,0,1\n2,0,0,1\n3,0,0,2\n4,0,0,2\n"
-                              "5,3.6,0,2\n6,0,0,2\n7,0,0,2\n8,0,0.3,2\n"
-                              "9,0,0.3,2\n10,0,0.3,2\n11,0,0,2\n12,0,0,2\n";
+                              "0,0,0,0\n1,0,0,0\n2,0,0,-0\n3,0,0,-0\n"
+                              "4,0,0,1\n5,0,0,1\n6,0,0,2\n7,0,0,2\n"
+                              "8,3.6,0,2\n9,0,0,2\n10,0,0,2\n11,0,0.3,2\n"
+                              "12,0,0.3,2\n13,0,0.3,2\n";
     char path[] = "/tmp/fcsim-test-XXXXXX";
     all_steps a, b;
     fcsim_summary sa, sb;
@@ -978,12 +1025,14 @@ TEST(run_standing_repeat_is_exact)
     CHECK(f && fputs(hyd, f) >= 0 && fclose(f) == 0);
     CHECK(run_with(v, path, 0, &a, &sa) == FCSIM_OK);
     CHECK(run_with(v, path, SIMTEST_NO_REPEAT, &b, &sb) == FCSIM_OK);
-    CHECK(a.n == 12 && b.n == 12);
+    CHECK(a.n == 13 && b.n == 13);
     for (i = 0; i < a.n && i < b.n; i++)
         CHECK(memcmp(&a.s[i], &b.s[i], sizeof a.s[i]) == 0);
     CHECK(memcmp(&sa, &sb, sizeof sa) == 0);
-    /* the measured power is what the pump gives: 1 kW, then 2 kW */
-    CHECK(a.n == 12 && a.s[0].hydraulic_kw == 1 && a.s[3].hydraulic_kw == 2);
+    /* the measured power is what the pump gives: 0, -0, 1 kW, 2 kW */
+    CHECK(a.n == 13 && a.s[0].hydraulic_kw == 0 && !signbit(a.s[0].hydraulic_kw));
+    CHECK(a.n == 13 && a.s[1].hydraulic_kw == 0 && signbit(a.s[1].hydraulic_kw));
+    CHECK(a.n == 13 && a.s[3].hydraulic_kw == 1 && a.s[5].hydraulic_kw == 2);
     unlink(path);
     fcsim_vehicle_free(v);
     free(a.s);
