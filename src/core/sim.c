@@ -198,8 +198,11 @@ typedef struct standing_state {
 /* Steps are handed to the caller in batches of this many, so that the
  * intervals are simulated back to back: a callback after each interval
  * (formatting a CSV row, say) would leave no room to overlap one
- * interval's latency-bound arithmetic with the next one's. */
-#define RUN_BATCH 64
+ * interval's latency-bound arithmetic with the next one's.  8, not 64
+ * as before: a batch's interval records (some 450 bytes each) then stay
+ * in a 32 KiB L1 cache between the two halves; measured 3-4 % faster on
+ * the AMD VM (docs/performance.md, third kernel round). */
+#define RUN_BATCH 8
 _Static_assert(RUN_BATCH <= TC_BATCH, "a batch of drive points fits tc_solve_batch");
 
 typedef struct run {
