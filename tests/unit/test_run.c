@@ -878,6 +878,17 @@ TEST(summary_header_is_the_first_line_of_a_summary)
 
 typedef unit_steps all_steps; /* check.h: all the steps of a run */
 
+/* A new temporary file (path: a mkstemp template, filled in) holding
+ * text; 0, or -1 when it cannot be written. */
+static int temp_file(char *path, const char *text)
+{
+    int fd = mkstemp(path);
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!f)
+        return -1;
+    return fputs(text, f) >= 0 && fclose(f) == 0 ? 0 : -1;
+}
+
 /* Run vehicle v on cycle path with the loop switches flags (simtest.h)
  * into *a and *s; FCSIM_OK or the run's status. */
 static fcsim_status run_with(const fcsim_vehicle *v, const char *path,
@@ -962,12 +973,9 @@ TEST(run_lugging_without_inertia_is_not_overload)
     fcsim_vehicle *v = NULL;
     fcsim_error err;
     size_t i;
-    FILE *f;
-    int fd = mkstemp(path);
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
-    f = fd >= 0 ? fdopen(fd, "w") : NULL;
-    CHECK(f && fputs(cyc, f) >= 0 && fclose(f) == 0);
+    CHECK(temp_file(path, cyc) == 0);
     CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
     CHECK(fcsim_vehicle_set(v, "engine.inertia_kgm2=0", NULL, &err) ==
           FCSIM_OK);
@@ -1006,8 +1014,6 @@ TEST(run_standing_repeat_is_exact)
     fcsim_vehicle *v = NULL;
     fcsim_error err;
     size_t i, standing;
-    FILE *f;
-    int fd;
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
     CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
@@ -1020,9 +1026,7 @@ TEST(run_standing_repeat_is_exact)
     }
     CHECK(standing > 1000);
     CHECK(memcmp(&sa, &sb, sizeof sa) == 0);
-    fd = mkstemp(path);
-    f = fd >= 0 ? fdopen(fd, "w") : NULL;
-    CHECK(f && fputs(hyd, f) >= 0 && fclose(f) == 0);
+    CHECK(temp_file(path, hyd) == 0);
     CHECK(run_with(v, path, 0, &a, &sa) == FCSIM_OK);
     CHECK(run_with(v, path, SIMTEST_NO_REPEAT, &b, &sb) == FCSIM_OK);
     CHECK(a.n == 13 && b.n == 13);
