@@ -186,14 +186,18 @@ enum {
 
 /* The engine side of a standing interval at a steady speed: what the
  * next one takes over when its inputs are the same (step_standing_repeat). */
+#define STANDING_RESULTS(X)                                                 \
+    X(nu) X(t_pump) X(t_turb) X(hyd_kw) X(t_hyd) X(aux_kw) X(t_aux)          \
+    X(t_inertia) X(t_e) X(t_max) X(t_mot) X(fuel_rate) X(w_e) X(inv_w)
+#define STANDING_FIELD(f) double f;
 typedef struct standing_state {
     int valid;
     fcsim_mode mode;
     unsigned flags;
     double n_e, lift, steer, hyd_in;   /* the inputs */
-    double nu, t_pump, t_turb, hyd_kw, t_hyd, aux_kw, t_aux, t_inertia;
-    double t_e, t_max, t_mot, fuel_rate, w_e, inv_w; /* the results */
+    STANDING_RESULTS(STANDING_FIELD)   /* the results, as in interval */
 } standing_state;
+#undef STANDING_FIELD
 
 /* Steps are handed to the caller in batches of this many, so that the
  * intervals are simulated back to back: a callback after each interval
@@ -480,7 +484,7 @@ typedef struct trial {
 } trial;
 
 /* n times the loads but the converter's, as a cubic in the engine speed
- * n (rpm), from cubic_prepare's constants. */
+ * n (rpm), from cubic_prepare's constants (t's lift and steer set). */
 static void trial_cubic(const model *m, const interval *iv, int has_hyd,
                         double n0, trial *t)
 {
@@ -492,8 +496,8 @@ static void trial_cubic(const model *m, const interval *iv, int has_hyd,
     if (has_hyd) {
         t->l0 += m->cub_hyd * iv->row->hyd_kw;
     } else {
-        t->l1 += iv->row->lift > 0 ? m->cub_lift : m->cub_standby;
-        t->l0 += m->cub_steer * iv->row->steer;
+        t->l1 += t->lift > 0 ? m->cub_lift : m->cub_standby;
+        t->l0 += m->cub_steer * t->steer;
     }
 }
 
@@ -561,7 +565,7 @@ FCSIM_HOT double trial_above_motoring(void *ctx, double n)
  * the shaft speed), the inertia torque J*w'(w^2 - w0^2)/(2*w*dt), and
  * the full-load or motoring torque (linear in n between table nodes, or
  * the FMEP law's quadratic).  So n*f(n) is a cubic there (docs/model.md
- * section 7, "Solving the balance"); a cell is one such piece, named by
+ * v2.2, "Cells"); a cell is one such piece, named by
  * the converter's and the limit curve's segments. */
 typedef struct cell {
     double c0, c1, c2, c3; /* n*f(n) = c0 + c1 n + c2 n^2 + c3 n^3 */
@@ -626,23 +630,6 @@ static long cell_curve(const curve *c, double n, size_t *cache, double *y0,
                 : (c->y[i + 1] - c->y[i]) / (c->x[i + 1] - c->x[i]);
     *y0 = c->y[i] - c->x[i] * *sl;
     return (long)i;
-}
-
-/* The ids of the pieces cell_build would take at speed n. */
-static void cell_ids(const trial *t, int sgn, double n, long *tc_id,
-                     long *lim_id)
-{
-    const model *m = t->r->m;
-    double a, b;
-    *tc_id = t->held ? cell_converter(m->tc, t->n_t / n, &t->r->c_held, &a,
-                                      &b)
-                     : -9;
-    if (sgn < 0)
-        *lim_id = cell_curve(m->full_load, n, &t->r->c_fl, &a, &b);
-    else if (m->eng.motoring)
-        *lim_id = cell_curve(m->eng.motoring, n, &t->r->c_mot, &a, &b);
-    else
-        *lim_id = 0;
 }
 
 /* The cubic n*f(n) of the cell holding speed n; sgn = -1 for the full-load
@@ -720,14 +707,13 @@ static double solve_cells(trial *t, int sgn, double a, double fa, double b,
     if (!(x > lo && x < hi))
         x = 0.5 * (a + b);
     for (k = 0; k < 4; k++) {
-        cell ce;
-        long tc_id, lim_id;
+        cell ce, at_root;
         cell_build(t, sgn, x, &ce);
         x = cell_root(&ce, x, lo, hi);
         if (!(x == x))
             return NAN;
-        cell_ids(t, sgn, x, &tc_id, &lim_id);
-        if (tc_id == ce.tc_id && lim_id == ce.lim_id)
+        cell_build(t, sgn, x, &at_root);
+        if (at_root.tc_id == ce.tc_id && at_root.lim_id == ce.lim_id)
             return x;
     }
     return NAN;
@@ -879,21 +865,10 @@ static int step_standing_repeat(run *r, const cycle_row *b, interval *iv)
     const standing_state *st = &r->last;
     if ((simtest_flags & SIMTEST_NO_REPEAT) || !standing_same(r, b, iv, st))
         return 0;
-    iv->nu = st->nu;
-    iv->t_pump = st->t_pump;
-    iv->t_turb = st->t_turb;
-    iv->hyd_kw = st->hyd_kw;
-    iv->t_hyd = st->t_hyd;
-    iv->aux_kw = st->aux_kw;
-    iv->t_aux = st->t_aux;
-    iv->t_inertia = st->t_inertia;
-    iv->t_e = st->t_e;
-    iv->t_max = st->t_max;
-    iv->t_mot = st->t_mot;
+#define STANDING_TAKE(f) iv->f = st->f;
+    STANDING_RESULTS(STANDING_TAKE)
+#undef STANDING_TAKE
     iv->limits_rpm = st->n_e;
-    iv->fuel_rate = st->fuel_rate;
-    iv->w_e = st->w_e;
-    iv->inv_w = st->inv_w;
     iv->flags |= st->flags;
     return 1;
 }
@@ -915,20 +890,9 @@ static void standing_keep(run *r, const cycle_row *b, const interval *iv,
     st->lift = b->lift;
     st->steer = b->steer;
     st->hyd_in = b->hyd_kw;
-    st->nu = iv->nu;
-    st->t_pump = iv->t_pump;
-    st->t_turb = iv->t_turb;
-    st->hyd_kw = iv->hyd_kw;
-    st->t_hyd = iv->t_hyd;
-    st->aux_kw = iv->aux_kw;
-    st->t_aux = iv->t_aux;
-    st->t_inertia = iv->t_inertia;
-    st->t_e = iv->t_e;
-    st->t_max = iv->t_max;
-    st->t_mot = iv->t_mot;
-    st->fuel_rate = iv->fuel_rate;
-    st->w_e = iv->w_e;
-    st->inv_w = iv->inv_w;
+#define STANDING_KEEP(f) st->f = iv->f;
+    STANDING_RESULTS(STANDING_KEEP)
+#undef STANDING_KEEP
 }
 
 /* Reversal at the wheels, or overrun (the turbine absorbing work): the
@@ -1177,7 +1141,6 @@ typedef struct mem_src {
 typedef struct row_source {
     next_row_fn next;
     void *ctx;
-    mem_src *mem;       /* a loaded cycle (ctx too), or NULL */
     const char *name;   /* for messages */
     int has_hyd;        /* the cycle has a hyd_kw column */
     size_t batch;       /* RUN_BATCH, or 1 for a pipe: its rows are used
@@ -1229,15 +1192,17 @@ static void summarize(const run *r, double t_end, fcsim_summary *s)
     e->reversal = r->e[E_REVERSAL] / 1000;
 }
 
+static int next_mem(void *ctx, cycle_row *row, fcsim_error *err);
+
 /* Up to max rows into out; their number, with *got 1 when more may
  * follow, 0 at the end, -1 on an error (err filled).  A loaded cycle's
- * rows are copied as one block. */
+ * rows (next_mem's) are copied as one block. */
 static size_t read_rows(const row_source *src, cycle_row *out, size_t max,
                         int *got, fcsim_error *err)
 {
     size_t n = 0;
-    if (src->mem) {
-        mem_src *s = src->mem;
+    if (src->next == next_mem) {
+        mem_src *s = src->ctx;
         n = s->c->n - s->i < max ? s->c->n - s->i : max;
         memcpy(out, &s->c->rows[s->i], n * sizeof *out);
         s->i += n;
@@ -1353,7 +1318,6 @@ fcsim_status fcsim_run(const fcsim_vehicle *v, const fcsim_cycle *c,
     mem.i = 0;
     src.next = next_mem;
     src.ctx = &mem;
-    src.mem = &mem;
     src.name = c->name;
     src.has_hyd = c->has_hyd;
     src.batch = RUN_BATCH;
@@ -1382,7 +1346,6 @@ fcsim_status fcsim_run_file(const fcsim_vehicle *v, const char *path,
     if (st == FCSIM_OK) {
         rowpipe *pipe = worth_a_thread(&rd) ? rowpipe_start(&rd) : NULL;
         row_source src;
-        src.mem = NULL;
         src.next = pipe ? rowpipe_next : next_file;
         src.ctx = pipe ? (void *)pipe : (void *)&rd;
         src.name = path;

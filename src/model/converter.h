@@ -106,14 +106,4 @@ static inline void tc_held(const tc_table *tc, double n_t, double n_pump,
     out->t_pump = mp * q * q;
 }
 
-/* The pump torque of tc_held alone: what the engine-speed solve needs at
- * a trial speed. */
-FCSIM_HOT double tc_held_pump(const tc_table *tc, double n_t,
-                              double n_pump, size_t *cache)
-{
-    double nu = n_t / n_pump, q = n_pump * 1e-3, mu;
-    double mp = tc_held_mp(tc, nu, cache, &mu);
-    return mp * q * q;
-}
-
 #endif
