@@ -11,7 +11,12 @@
  *      lift flow, rate limits) -> converter mode (drive, creep, brake,
  *      stall) -> hydraulics -> auxiliaries -> engine (inertia, full load,
  *      fuel) -> accounting -> the step queued for the caller;
- * and the batch's steps are handed to the step callback at its end.
+ * and the batch's steps are handed to the step callback at its end.  In
+ * a run without a step callback, a standing interval skips the first
+ * half (standing_first) and, when its engine side repeats the last
+ * standing interval's, the second as well: it books what that one
+ * booked (step_standing_quick).  A loaded cycle's rows are read in
+ * place, a streamed one's a batch at a time into the loop's buffer.
  * Everything the loop needs is prepared once in model_prepare; the loop
  * itself does not allocate. */
 #include <math.h>
@@ -184,6 +189,12 @@ enum {
     E_REVERSAL, E_N
 };
 
+/* What an interval adds to the engine side of the audit, J, and to the
+ * fuel, g (engine_increments). */
+typedef struct engine_book {
+    double converter, hyd, aux, inertia, engine, fuel;
+} engine_book;
+
 /* The engine side of a standing interval at a steady speed: what the
  * next one takes over when its inputs are the same (step_standing_repeat). */
 #define STANDING_RESULTS(X)                                                 \
@@ -193,8 +204,11 @@ enum {
 typedef struct standing_state {
     int valid;
     fcsim_mode mode;
-    unsigned flags;
+    unsigned flags;      /* the interval's (a standing one's are its
+                            lift's and its engine side's) */
     double n_e, lift, steer, hyd_in;   /* the inputs */
+    double dt;           /* its time step, and what it booked: */
+    engine_book book;
     STANDING_RESULTS(STANDING_FIELD)   /* the results, as in interval */
 } standing_state;
 #undef STANDING_FIELD
@@ -214,6 +228,8 @@ typedef struct run {
     const char *source;     /* cycle name for messages */
     int has_hyd;            /* the cycle has a hyd_kw column */
     size_t c_tc, c_held, c_fl, c_mot, c_fx, c_fy; /* lookup caches */
+    size_t c_fl_solve;      /* the full load's in the solve, whose trial
+                               speeds would move c_fl off the demand's */
     double n_prev;          /* engine speed of the last interval, rpm */
     int dir;                /* direction of motion: +1 forward, -1 back,
                                0 none yet; changes only at standstill */
@@ -258,6 +274,7 @@ typedef struct interval {
     double fuel_rate;       /* g/h */
     const cycle_row *row;   /* row b (hydraulics inputs) */
     run *r;                 /* for the engine-speed solve */
+    int prepared;           /* the first half is done (standing_first) */
 } interval;
 
 /* ------------------------------------------------------------------ */
@@ -268,14 +285,14 @@ typedef struct interval {
  * direction of motion is the gear's when the interval starts at
  * standstill (or none was set), else it is kept; a gear against it
  * while moving is a reversal (docs/model.md section 4b). */
-static void step_motion(run *r, const cycle_row *a, const cycle_row *b,
+FCSIM_HOT void step_motion(run *r, const cycle_row *a, const cycle_row *b,
                         interval *iv)
 {
     int want;
     iv->dt = b->t - a->t;
     iv->inv_dt = 1 / iv->dt;
     iv->v = 0.5 * (a->v + b->v);
-    iv->standing = a->v == 0 && b->v == 0;
+    iv->standing = a->v + b->v == 0; /* speeds are >= 0 (the loader's) */
     iv->a = (b->v - a->v) * iv->inv_dt;
     iv->gear = b->gear ? b->gear : (iv->v > 0 ? 'F' : 'N');
     iv->flags = 0;
@@ -283,10 +300,21 @@ static void step_motion(run *r, const cycle_row *a, const cycle_row *b,
     if (!(a->v > 0) || r->dir == 0)
         r->dir = want;
     iv->reversal = iv->v > 0 && want != 0 && want != r->dir;
+    iv->prepared = 1;
 }
 
+/* The first half of a standing interval (both speeds 0) of a run
+ * without a step callback: step_standing_quick books it, or
+ * standing_late completes it in the second half. */
+static void standing_first(interval *iv)
+{
+    iv->traction = 0;
+    iv->prepared = 0;
+}
+
+
 /* Wheel force and resistance energies (row b's grade). */
-static void step_roadload(const model *m, const cycle_row *a,
+FCSIM_HOT void step_roadload(const model *m, const cycle_row *a,
                           const cycle_row *b, interval *iv)
 {
     roadload_eval(&m->road, a->v, b->v, iv->dt, iv->a, b->cos_a, b->sin_a,
@@ -355,7 +383,7 @@ static void converter_held(run *r, interval *iv, double n, double inv_n)
 /* Turbine speed and torque, and whether the interval asks for traction
  * (its converter point comes from step_drive_points) -- what depends on
  * the cycle only, not on the engine speed of the interval before. */
-static void step_turbine(run *r, interval *iv)
+FCSIM_HOT void step_turbine(run *r, interval *iv)
 {
     const model *m = r->m;
     const driveline_gear *g;
@@ -537,7 +565,8 @@ FCSIM_HOT double trial_loads(const trial *t, double n)
 FCSIM_HOT double trial_surplus(void *ctx, double n)
 {
     const trial *t = ctx;
-    return curve_eval(t->r->m->full_load, n, &t->r->c_fl) - trial_loads(t, n);
+    return curve_eval(t->r->m->full_load, n, &t->r->c_fl_solve) -
+           trial_loads(t, n);
 }
 
 /* Torque above motoring at trial speed n: negative while the loads
@@ -569,67 +598,75 @@ FCSIM_HOT double trial_above_motoring(void *ctx, double n)
  * the converter's and the limit curve's segments. */
 typedef struct cell {
     double c0, c1, c2, c3; /* n*f(n) = c0 + c1 n + c2 n^2 + c3 n^3 */
-    long tc_id, lim_id;    /* the pieces (clamped ends and sides apart) */
+    double n_lo, n_hi;     /* the limit curve's piece: its speeds, rpm */
+    double nu_lo, nu_hi;   /* the converter's piece: its speed ratios */
 } cell;
 
 /* mp(nu) = alpha + beta*nu on the converter's piece holding nu, as
- * tc_held_mp interpolates it; returns the piece's id. */
-static long cell_converter(const tc_table *tc, double nu, size_t *cache,
-                           double *alpha, double *beta)
+ * tc_held_mp interpolates it, and the piece's speed ratios (a clamped
+ * end's reach to infinity). */
+static void cell_converter(const tc_table *tc, double nu, size_t *cache,
+                           double *alpha, double *beta, cell *ce)
 {
     const double *x = tc->nu, *y = tc->mp;
     size_t n = tc->n, j;
-    long base = 0;
+    ce->nu_lo = -HUGE_VAL;
+    ce->nu_hi = HUGE_VAL;
+    *beta = 0;
     if (nu < 0) {
         if (tc->nrev == 0) { /* the stall row extended */
             *alpha = tc->mp[0];
-            *beta = 0;
-            return -1;
+            ce->nu_hi = 0;
+            return;
         }
         x = tc->rnu;
         y = tc->rmp;
         n = tc->nrev;
-        base = 1L << 20;
         j = table_find(x, n, nu, cache);
     } else {
         j = table_find_indexed(x, n, nu, cache, &tc->nu_index);
     }
     if (nu < x[j]) { /* clamped below the first node */
         *alpha = y[0];
-        *beta = 0;
-        return -2 - base;
+        ce->nu_hi = x[0];
+        return;
     }
     if (nu > x[j + 1]) { /* clamped above the last node */
         *alpha = y[n - 1];
-        *beta = 0;
-        return -3 - base;
+        ce->nu_lo = x[n - 1];
+        return;
     }
-    *beta = base == 0 ? (y[j + 1] - y[j]) * tc->nu_iw[j]
-                      : (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
+    *beta = x == tc->nu ? (y[j + 1] - y[j]) * tc->nu_iw[j]
+                        : (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
     *alpha = y[j] - x[j] * *beta;
-    return base + (long)j;
+    ce->nu_lo = x[j];
+    ce->nu_hi = x[j + 1];
 }
 
-/* T(n) = y0 + s*n on the piece of curve c holding n (clamped ends flat);
- * returns the piece's id. */
-static long cell_curve(const curve *c, double n, size_t *cache, double *y0,
-                       double *sl)
+/* T(n) = y0 + s*n on the piece of curve c holding n (clamped ends flat),
+ * and the piece's speeds. */
+static void cell_curve(const curve *c, double n, size_t *cache, double *y0,
+                       double *sl, cell *ce)
 {
     size_t i = table_find(c->x, c->n, n, cache);
+    ce->n_lo = -HUGE_VAL;
+    ce->n_hi = HUGE_VAL;
+    *sl = 0;
     if (n < c->x[i]) {
         *y0 = c->y[0];
-        *sl = 0;
-        return -2;
+        ce->n_hi = c->x[0];
+        return;
     }
     if (n > c->x[i + 1]) {
         *y0 = c->y[c->n - 1];
-        *sl = 0;
-        return -3;
+        ce->n_lo = c->x[c->n - 1];
+        return;
     }
     *sl = c->ix ? (c->y[i + 1] - c->y[i]) * c->ix[i]
                 : (c->y[i + 1] - c->y[i]) / (c->x[i + 1] - c->x[i]);
     *y0 = c->y[i] - c->x[i] * *sl;
-    return (long)i;
+    ce->n_lo = c->x[i];
+    ce->n_hi = c->x[i + 1];
 }
 
 /* The cubic n*f(n) of the cell holding speed n; sgn = -1 for the full-load
@@ -639,32 +676,44 @@ static void cell_build(const trial *t, int sgn, double n, cell *ce)
 {
     const model *m = t->r->m;
     double l2 = t->l2, l3 = t->l3, y0, sl, a, b;
-    ce->tc_id = -9;
+    ce->nu_lo = -HUGE_VAL;
+    ce->nu_hi = HUGE_VAL;
     if (t->held) {
-        ce->tc_id = cell_converter(m->tc, t->n_t / n, &t->r->c_held, &a, &b);
+        cell_converter(m->tc, t->n_t / n, &t->r->c_held, &a, &b, ce);
         l3 += m->tc_factor * a * 1e-6;
         l2 += m->tc_factor * b * t->n_t * 1e-6;
     }
     if (sgn < 0) {
-        ce->lim_id = cell_curve(m->full_load, n, &t->r->c_fl, &y0, &sl);
+        cell_curve(m->full_load, n, &t->r->c_fl_solve, &y0, &sl, ce);
         ce->c0 = -t->l0;
         ce->c1 = y0 - t->l1;
         ce->c2 = sl - l2;
         ce->c3 = -l3;
     } else if (m->eng.motoring) {
-        ce->lim_id = cell_curve(m->eng.motoring, n, &t->r->c_mot, &y0, &sl);
+        cell_curve(m->eng.motoring, n, &t->r->c_mot, &y0, &sl, ce);
         ce->c0 = t->l0;
         ce->c1 = t->l1 - y0;
         ce->c2 = l2 - sl;
         ce->c3 = l3;
     } else { /* -FMEP(n)*V/(4*pi), FMEP in kPa with n in krpm */
         double k = -1000 * m->eng.disp_m3 / (4 * 3.14159265358979323846);
-        ce->lim_id = 0;
+        ce->n_lo = -HUGE_VAL;
+        ce->n_hi = HUGE_VAL;
         ce->c0 = t->l0;
         ce->c1 = t->l1 - k * m->eng.fmep_a;
         ce->c2 = l2 - k * m->eng.fmep_b * 1e-3;
         ce->c3 = l3 - k * m->eng.fmep_c * 1e-6;
     }
+}
+
+/* Speed n (> 0) lies in the cell: in its limit piece, and its speed
+ * ratio n_t/n in the converter's (compared as n*nu_lo <= n_t <= n*nu_hi,
+ * without the division; a piece's end belongs to both pieces, whose
+ * cubics meet there). */
+static int cell_holds(const cell *ce, const trial *t, double n)
+{
+    return n >= ce->n_lo && n <= ce->n_hi &&
+           (!t->held || (n * ce->nu_lo <= t->n_t && t->n_t <= n * ce->nu_hi));
 }
 
 /* Halley's method on the cell's cubic from x in (lo, hi): the root, or
@@ -707,13 +756,12 @@ static double solve_cells(trial *t, int sgn, double a, double fa, double b,
     if (!(x > lo && x < hi))
         x = 0.5 * (a + b);
     for (k = 0; k < 4; k++) {
-        cell ce, at_root;
+        cell ce;
         cell_build(t, sgn, x, &ce);
         x = cell_root(&ce, x, lo, hi);
         if (!(x == x))
             return NAN;
-        cell_build(t, sgn, x, &at_root);
-        if (at_root.tc_id == ce.tc_id && at_root.lim_id == ce.lim_id)
+        if (cell_holds(&ce, t, x))
             return x;
     }
     return NAN;
@@ -725,7 +773,7 @@ static double solve_cells(trial *t, int sgn, double a, double fa, double b,
 static double solved_excess(run *r, interval *iv, int sgn, double x)
 {
     double load = iv->t_pump + iv->t_hyd + iv->t_aux + iv->t_inertia;
-    iv->t_max = curve_eval(r->m->full_load, x, &r->c_fl);
+    iv->t_max = curve_eval(r->m->full_load, x, &r->c_fl_solve);
     iv->t_mot = engine_motoring_nm(&r->m->eng, x, &r->c_mot);
     iv->limits_rpm = x; /* step_engine takes both from here */
     return sgn < 0 ? iv->t_max - load : load - iv->t_mot;
@@ -770,7 +818,7 @@ static void solve_speed(double (*f)(void *, double), trial *t, interval *iv,
  * section 7): the demanded speed when the engine's torque there lies
  * between its motoring and full-load torque; else the speed where it
  * meets the limit, between the last interval's speed and the demand. */
-static void step_engine_speed(run *r, interval *iv)
+FCSIM_HOT void step_engine_speed(run *r, interval *iv)
 {
     const model *m = r->m;
     double n_dem = iv->n_e, n0 = r->n_prev, hi, f, f_lo, f_hi;
@@ -812,7 +860,7 @@ static void step_engine_speed(run *r, interval *iv)
 }
 
 /* Engine torque, limits and fuel at the interval's engine speed. */
-static void step_engine(run *r, interval *iv)
+FCSIM_HOT void step_engine(run *r, interval *iv)
 {
     const model *m = r->m;
     double t_fuel;
@@ -836,6 +884,20 @@ static void step_engine(run *r, interval *iv)
     r->n_prev = iv->n_e;
 }
 
+/* The engine side's energies of interval iv and its fuel into k (e_pump
+ * and e_tdel: the pump's and the turbine's energy). */
+static void engine_increments(const interval *iv, double e_pump,
+                              double e_tdel, engine_book *k)
+{
+    double dt = iv->dt;
+    k->converter = e_pump - e_tdel;
+    k->hyd = iv->t_hyd * iv->w_e * dt;
+    k->aux = iv->t_aux * iv->w_e * dt;
+    k->inertia = iv->t_inertia * iv->w_e * dt;
+    k->engine = iv->t_e * iv->w_e * dt;
+    k->fuel = iv->fuel_rate * dt * (1.0 / 3600);
+}
+
 /* a and b are the same double, bit for bit (-0 is not 0: a measured
  * hydraulic power of -0 kW is passed on as -0). */
 static int same_bits(double a, double b)
@@ -843,16 +905,16 @@ static int same_bits(double a, double b)
     return memcmp(&a, &b, sizeof a) == 0;
 }
 
-/* The inputs of the engine side of standing interval iv, compared with
- * those st was taken at: the same mode, speed (the demand, which is also
- * the last interval's speed: no inertia torque), lift, steer and measured
- * hydraulic power, bit for bit, give the same results bit for bit (the
- * time step enters only through the inertia torque, 0 here). */
-static int standing_same(const run *r, const cycle_row *b,
-                         const interval *iv, const standing_state *st)
+/* The inputs of the engine side of a standing interval in mode mode
+ * ending at row b, compared with those st was taken at: the same mode,
+ * last interval's speed (the demand follows from the mode and lift: a
+ * steady speed, no inertia torque), lift, steer and measured hydraulic
+ * power, bit for bit, give the same results bit for bit (the time step
+ * enters only through the inertia torque, 0 here). */
+static int standing_same(const run *r, const cycle_row *b, fcsim_mode mode,
+                         const standing_state *st)
 {
-    return st->valid && iv->standing && iv->mode == st->mode &&
-           iv->n_e == st->n_e && r->n_prev == st->n_e &&
+    return st->valid && mode == st->mode && r->n_prev == st->n_e &&
            same_bits(b->lift, st->lift) && same_bits(b->steer, st->steer) &&
            (!r->has_hyd || same_bits(b->hyd_kw, st->hyd_in));
 }
@@ -863,7 +925,8 @@ static int standing_same(const run *r, const cycle_row *b,
 static int step_standing_repeat(run *r, const cycle_row *b, interval *iv)
 {
     const standing_state *st = &r->last;
-    if ((simtest_flags & SIMTEST_NO_REPEAT) || !standing_same(r, b, iv, st))
+    if ((simtest_flags & SIMTEST_NO_REPEAT) || !iv->standing ||
+        iv->n_e != st->n_e || !standing_same(r, b, iv->mode, st))
         return 0;
 #define STANDING_TAKE(f) iv->f = st->f;
     STANDING_RESULTS(STANDING_TAKE)
@@ -884,12 +947,13 @@ static void standing_keep(run *r, const cycle_row *b, const interval *iv,
     if (!st->valid)
         return;
     st->mode = iv->mode;
-    st->flags = iv->flags & (FCSIM_FLAG_OVERLOAD | FCSIM_FLAG_OVERSPEED |
-                             FCSIM_FLAG_MAP_EXTRAPOLATED | FCSIM_FLAG_LIFT);
+    st->flags = iv->flags;
     st->n_e = iv->n_e;
     st->lift = b->lift;
     st->steer = b->steer;
     st->hyd_in = b->hyd_kw;
+    st->dt = iv->dt;
+    engine_increments(iv, iv->t_pump * iv->w_e * iv->dt, 0, &st->book);
 #define STANDING_KEEP(f) st->f = iv->f;
     STANDING_RESULTS(STANDING_KEEP)
 #undef STANDING_KEEP
@@ -960,22 +1024,51 @@ static void book_turbine_braking(run *r, const interval *iv, double e_wheel,
     e[E_CREEP] -= e_c;
 }
 
+/* Book k, the engine speed n_e and the flags of the interval ending at
+ * row b. */
+static void book_engine(run *r, const cycle_row *b, const engine_book *k,
+                        double n_e, unsigned flags)
+{
+    double *e = r->e;
+    e[E_CONVERTER] += k->converter;
+    e[E_HYD] += k->hyd;
+    e[E_AUX] += k->aux;
+    e[E_INERTIA] += k->inertia;
+    e[E_ENGINE] += k->engine;
+    r->fuel_g += k->fuel;
+    r->intervals++;
+    if (n_e > r->peak_rpm)
+        r->peak_rpm = n_e;
+    if (flags) /* most intervals have none */
+        count_flags(r, b, flags);
+}
+
 /* The engine side of the energy audit, the fuel and the counters. */
 static void account_engine(run *r, const cycle_row *b, const interval *iv,
                            double e_pump, double e_tdel)
 {
-    double *e = r->e, dt = iv->dt;
-    e[E_CONVERTER] += e_pump - e_tdel;
-    e[E_HYD] += iv->t_hyd * iv->w_e * dt;
-    e[E_AUX] += iv->t_aux * iv->w_e * dt;
-    e[E_INERTIA] += iv->t_inertia * iv->w_e * dt;
-    e[E_ENGINE] += iv->t_e * iv->w_e * dt;
-    r->fuel_g += iv->fuel_rate * dt * (1.0 / 3600);
-    r->intervals++;
-    if (iv->n_e > r->peak_rpm)
-        r->peak_rpm = iv->n_e;
-    if (iv->flags) /* most intervals have none */
-        count_flags(r, b, iv->flags);
+    engine_book k;
+    engine_increments(iv, e_pump, e_tdel, &k);
+    book_engine(r, b, &k, iv->n_e, iv->flags);
+}
+
+/* A standing interval from row a to row b whose engine side repeats the
+ * last standing interval's (step_standing_repeat's inputs, and the same
+ * time step) books what that one booked (1), else 0.  For a run without
+ * a step callback: nothing else of the interval is needed (a standing
+ * interval's floor, mode and flags follow from the gear and lift it
+ * compares, and it has no turbine work, plugging or wheel energies). */
+static int step_standing_quick(run *r, const cycle_row *a,
+                               const cycle_row *b)
+{
+    const standing_state *st = &r->last;
+    char gear = b->gear ? b->gear : 'N';
+    fcsim_mode mode = gear == 'N' ? FCSIM_MODE_STOP : FCSIM_MODE_STALL;
+    if ((simtest_flags & SIMTEST_NO_REPEAT) || !standing_same(r, b, mode, st) ||
+        !same_bits(b->t - a->t, st->dt))
+        return 0;
+    book_engine(r, b, &st->book, st->n_e, st->flags);
+    return 1;
 }
 
 /* Energy audit, counters, distance and fuel.  A standing interval (both
@@ -1095,7 +1188,7 @@ static int step_report(run *r, const cycle_row *b, const interval *iv,
  * the two rows only.  A batch of intervals gets this half first, so that
  * their converter solves (a square root and divisions each) overlap
  * instead of waiting on one another's engine speed. */
-static void interval_prepare(run *r, const cycle_row *a, const cycle_row *b,
+FCSIM_HOT void interval_prepare(run *r, const cycle_row *a, const cycle_row *b,
                              interval *iv)
 {
     step_motion(r, a, b, iv);
@@ -1103,9 +1196,21 @@ static void interval_prepare(run *r, const cycle_row *a, const cycle_row *b,
     step_turbine(r, iv);
 }
 
+/* The first half of standing interval iv, after the first halves of the
+ * intervals after it in its batch: the direction of motion stays theirs
+ * (a standing interval's is never read: the next one starts at rest and
+ * sets its own). */
+static void standing_late(run *r, const cycle_row *a, const cycle_row *b,
+                          interval *iv)
+{
+    int dir = r->dir;
+    interval_prepare(r, a, b, iv);
+    r->dir = dir;
+}
+
 /* The second half, in order: from the last interval's engine speed on;
  * 0 or -1. */
-static int interval_finish(run *r, const cycle_row *b, interval *iv,
+FCSIM_HOT int interval_finish(run *r, const cycle_row *b, interval *iv,
                            fcsim_error *err)
 {
     if (step_speed_floor(r, b, iv, err) < 0)
@@ -1194,22 +1299,25 @@ static void summarize(const run *r, double t_end, fcsim_summary *s)
 
 static int next_mem(void *ctx, cycle_row *row, fcsim_error *err);
 
-/* Up to max rows into out; their number, with *got 1 when more may
- * follow, 0 at the end, -1 on an error (err filled).  A loaded cycle's
- * rows (next_mem's) are copied as one block. */
-static size_t read_rows(const row_source *src, cycle_row *out, size_t max,
-                        int *got, fcsim_error *err)
+/* The next batch of up to max rows, after the last row of the batch
+ * before (buf[0]): their number n, with *got 1 when more may follow, 0
+ * at the end, -1 on an error (err filled), and in *rows where the n + 1
+ * rows lie -- buf, read into buf[1..n], or a loaded cycle's own rows
+ * (next_mem's: not copied). */
+static size_t read_rows(const row_source *src, cycle_row *buf, size_t max,
+                        const cycle_row **rows, int *got, fcsim_error *err)
 {
     size_t n = 0;
     if (src->next == next_mem) {
-        mem_src *s = src->ctx;
+        mem_src *s = src->ctx; /* s->i >= 1: row 0 came by next_mem */
         n = s->c->n - s->i < max ? s->c->n - s->i : max;
-        memcpy(out, &s->c->rows[s->i], n * sizeof *out);
+        *rows = &s->c->rows[s->i - 1];
         s->i += n;
         *got = n == max;
         return n;
     }
-    while (n < max && (*got = src->next(src->ctx, &out[n], err)) > 0)
+    *rows = buf;
+    while (n < max && (*got = src->next(src->ctx, &buf[1 + n], err)) > 0)
         n++;
     return n;
 }
@@ -1240,18 +1348,28 @@ static fcsim_status run_rows(const model *m, const row_source *src,
      * error while reading comes after the intervals before it, as it
      * would one row at a time */
     while (got > 0) {
-        n = read_rows(src, &row[1], r.batch, &got, err);
+        const cycle_row *rw;
+        n = read_rows(src, row, r.batch, &rw, &got, err);
         for (i = 0; i < n; i++)
-            interval_prepare(&r, &row[i], &row[i + 1], &iv[i]);
+            if (!on_step && rw[i].v + rw[i + 1].v == 0) /* standing */
+                standing_first(&iv[i]);
+            else
+                interval_prepare(&r, &rw[i], &rw[i + 1], &iv[i]);
         step_drive_points(&r, iv, n);
-        for (i = 0; i < n; i++)
-            if (interval_finish(&r, &row[i + 1], &iv[i], err) < 0) {
+        for (i = 0; i < n; i++) {
+            if (!iv[i].prepared) {
+                if (step_standing_quick(&r, &rw[i], &rw[i + 1]))
+                    continue;
+                standing_late(&r, &rw[i], &rw[i + 1], &iv[i]);
+            }
+            if (interval_finish(&r, &rw[i + 1], &iv[i], err) < 0) {
                 got = -1;
                 break;
             }
+        }
         if (got < 0 && i < n) /* the interval's error, not the reader's */
             break;
-        row[0] = row[n];
+        row[0] = rw[n];
     }
     /* the steps before the end, or before an error, reach the caller
      * first, as they would one at a time */

@@ -11,7 +11,8 @@ enum {
                               bracket, not the previous version's
                               closed-form first guess) */
     SIMTEST_NO_REPEAT = 2  /* no standing interval takes the last one's
-                              engine side */
+                              engine side (step_standing_repeat) or
+                              books its audit (step_standing_quick) */
 };
 
 extern int simtest_flags;

@@ -65,8 +65,9 @@ static inline double engine_fuel_g_per_h(const engine_params *e, double n,
     if (e->fuel_sc)
         return engine_scatter_fuel(e->fuel_sc, n, t, t_mot, cx,
                                    extrapolated);
-    *extrapolated = n < g->x[0] || n > g->x[g->nx - 1] ||
-                    t > g->y[g->ny - 1] || (t > 0 ? t : 0) < g->y[0];
+    /* | rather than ||: four compares, no branch */
+    *extrapolated = (n < g->x[0]) | (n > g->x[g->nx - 1]) |
+                    (t > g->y[g->ny - 1]) | ((t > 0 ? t : 0) < g->y[0]);
     if (t >= 0) {
         fc = grid_eval(g, n, t, cx, cy);
         return fc > 0 ? fc : 0;

@@ -999,6 +999,85 @@ TEST(run_lugging_without_inertia_is_not_overload)
  * takes its results: the run is the same bits with and without that
  * shortcut, every step and the summary (the reference truck on the 1.7 m
  * cycle, and with a measured hydraulic-power column). */
+/* The run's summary on cycle path four ways, all the same bytes as a
+ * file run with steps and without the standing repeat: from the file
+ * and in memory (whose rows the loop reads in place), each with and
+ * without a step callback (without one, a repeated standing interval
+ * books its audit only: step_standing_quick), and in memory without the
+ * repeat. */
+static void summaries_agree(const fcsim_vehicle *v, const char *path)
+{
+    fcsim_summary ref, s;
+    fcsim_cycle *c = NULL;
+    fcsim_error err;
+    all_steps a;
+    int k;
+    memset(&a, 0, sizeof a);
+    memset(&ref, 0, sizeof ref);
+    CHECK(run_with(v, path, SIMTEST_NO_REPEAT, &a, &ref) == FCSIM_OK);
+    CHECK(fcsim_cycle_load(path, &c, &err) == FCSIM_OK);
+    for (k = 0; k < 5 && c; k++) {
+        memset(&s, 0, sizeof s);
+        a.n = 0;
+        simtest_flags = k == 4 ? SIMTEST_NO_REPEAT : 0;
+        if (k == 0)
+            CHECK(fcsim_run_file(v, path, unit_keep_step, &a, &s, &err) == FCSIM_OK);
+        else if (k == 1)
+            CHECK(fcsim_run_file(v, path, NULL, NULL, &s, &err) == FCSIM_OK);
+        else if (k == 2)
+            CHECK(fcsim_run(v, c, unit_keep_step, &a, &s, &err) == FCSIM_OK);
+        else
+            CHECK(fcsim_run(v, c, NULL, NULL, &s, &err) == FCSIM_OK);
+        simtest_flags = 0;
+        CHECK(memcmp(&s, &ref, sizeof s) == 0);
+    }
+    fcsim_cycle_free(c);
+    free(a.s);
+}
+
+/* Standing intervals at a standstill that repeat (idling, lifting, a
+ * gear change from F to R and N, steps of 1 s and 0.5 s) between
+ * stretches of driving forward and back; with and without engine
+ * inertia, and with the lift above the relief pressure.  The second
+ * cycle stands in gear F while the engine still runs down (no repeat),
+ * then reverses from rest across the next batch of intervals: the
+ * standing interval's direction must not override the reversing one's
+ * (found in review: it flagged the reversing as plugging). */
+TEST(run_standing_quick_path_is_exact)
+{
+    static const char cyc[] = "time_s,speed_kmh,lift_mps,steer,gear\n"
+                              "0,0,0,0,F\n1,0,0,0,F\n2,0,0,0,F\n3,0,0,0,R\n"
+                              "4,0,0,0,R\n5,3,0,0,R\n6,0,0,0,R\n7,0,0,0,R\n"
+                              "8,0,0,0,F\n8.5,0,0,0,F\n9,0,0,0,F\n10,0,0,0,N\n"
+                              "11,0,0,0,N\n12,0,0.3,0,N\n13,0,0.3,0,N\n"
+                              "14,0,0.3,0.5,N\n15,0,0.3,0.5,N\n16,0,0.3,0.5,N\n"
+                              "17,5,0,0,F\n18,5,0,0,F\n19,0,0,0,F\n20,0,0,0,F\n"
+                              "21,0,0,0,F\n22,0,0,0,F\n";
+    static const char back[] = "time_s,speed_kmh,gear\n"
+                               "0,0,F\n1,6,F\n2,6,F\n3,6,F\n4,0,F\n5,0,F\n"
+                               "6,3,R\n7,6,R\n8,6,R\n9,6,R\n10,6,R\n11,6,R\n"
+                               "12,6,R\n13,6,R\n14,6,R\n15,6,R\n16,6,R\n"
+                               "17,6,R\n18,0,R\n";
+    char path[] = "/tmp/fcsim-test-XXXXXX", path2[] = "/tmp/fcsim-test-XXXXXX";
+    fcsim_vehicle *v = NULL;
+    fcsim_error err;
+    CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
+    CHECK(temp_file(path, cyc) == 0);
+    CHECK(temp_file(path2, back) == 0);
+    summaries_agree(v, REF_CYCLE);
+    summaries_agree(v, path);
+    summaries_agree(v, path2);
+    CHECK(fcsim_vehicle_set(v, "engine.inertia_kgm2=0", "test", &err) == FCSIM_OK);
+    summaries_agree(v, path);
+    /* the lift pressure (170.4 bar) above the relief valve's: flagged */
+    CHECK(fcsim_vehicle_set(v, "hydraulics.relief_pressure_bar=150", "test",
+                            &err) == FCSIM_OK);
+    summaries_agree(v, path);
+    unlink(path);
+    unlink(path2);
+    fcsim_vehicle_free(v);
+}
+
 TEST(run_standing_repeat_is_exact)
 {
     /* (a measured -0 kW after 0 kW is passed on as -0, not as the last
