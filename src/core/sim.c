@@ -598,25 +598,36 @@ FCSIM_HOT double trial_above_motoring(void *ctx, double n)
  * the converter's and the limit curve's segments. */
 typedef struct cell {
     double c0, c1, c2, c3; /* n*f(n) = c0 + c1 n + c2 n^2 + c3 n^3 */
-    double n_lo, n_hi;     /* the limit curve's piece: its speeds, rpm */
-    double nu_lo, nu_hi;   /* the converter's piece: its speed ratios */
+    double n_lo, n_hi;     /* the limit curve's piece: the speeds whose
+                              lookup finds it, [n_lo, n_hi), rpm */
+    double nu_lo, nu_hi;   /* the converter's: the speed ratios n_t/n
+                              whose lookup finds it, [nu_lo, nu_hi) */
 } cell;
 
+/* The upper end of the half-open range [lo, hi) of a table's last piece,
+ * which holds its last node too (a lookup at x[n-1] finds the piece
+ * below it, not the clamped end above). */
+static double past(double x)
+{
+    return nextafter(x, HUGE_VAL);
+}
+
 /* mp(nu) = alpha + beta*nu on the converter's piece holding nu, as
- * tc_held_mp interpolates it, and the piece's speed ratios (a clamped
- * end's reach to infinity). */
+ * tc_held_mp interpolates it, and the speed ratios whose lookup finds
+ * that piece: the rows at or above 0 for nu >= 0 (a clamped end's reach
+ * to infinity, or to 0), the rows below 0 or the stall row for nu < 0. */
 static void cell_converter(const tc_table *tc, double nu, size_t *cache,
                            double *alpha, double *beta, cell *ce)
 {
     const double *x = tc->nu, *y = tc->mp;
     size_t n = tc->n, j;
-    ce->nu_lo = -HUGE_VAL;
-    ce->nu_hi = HUGE_VAL;
+    int rev = nu < 0;
+    ce->nu_lo = rev ? -HUGE_VAL : 0;
+    ce->nu_hi = rev ? 0 : HUGE_VAL;
     *beta = 0;
-    if (nu < 0) {
+    if (rev) {
         if (tc->nrev == 0) { /* the stall row extended */
             *alpha = tc->mp[0];
-            ce->nu_hi = 0;
             return;
         }
         x = tc->rnu;
@@ -633,14 +644,17 @@ static void cell_converter(const tc_table *tc, double nu, size_t *cache,
     }
     if (nu > x[j + 1]) { /* clamped above the last node */
         *alpha = y[n - 1];
-        ce->nu_lo = x[n - 1];
+        ce->nu_lo = past(x[n - 1]);
         return;
     }
     *beta = x == tc->nu ? (y[j + 1] - y[j]) * tc->nu_iw[j]
                         : (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
     *alpha = y[j] - x[j] * *beta;
     ce->nu_lo = x[j];
-    ce->nu_hi = x[j + 1];
+    if (j + 2 < n)
+        ce->nu_hi = x[j + 1];
+    else if (!rev || past(x[j + 1]) < 0)
+        ce->nu_hi = past(x[j + 1]);
 }
 
 /* T(n) = y0 + s*n on the piece of curve c holding n (clamped ends flat),
@@ -659,14 +673,14 @@ static void cell_curve(const curve *c, double n, size_t *cache, double *y0,
     }
     if (n > c->x[i + 1]) {
         *y0 = c->y[c->n - 1];
-        ce->n_lo = c->x[c->n - 1];
+        ce->n_lo = past(c->x[c->n - 1]);
         return;
     }
     *sl = c->ix ? (c->y[i + 1] - c->y[i]) * c->ix[i]
                 : (c->y[i + 1] - c->y[i]) / (c->x[i + 1] - c->x[i]);
     *y0 = c->y[i] - c->x[i] * *sl;
     ce->n_lo = c->x[i];
-    ce->n_hi = c->x[i + 1];
+    ce->n_hi = i + 2 < c->n ? c->x[i + 1] : past(c->x[i + 1]);
 }
 
 /* The cubic n*f(n) of the cell holding speed n; sgn = -1 for the full-load
@@ -706,14 +720,20 @@ static void cell_build(const trial *t, int sgn, double n, cell *ce)
     }
 }
 
-/* Speed n (> 0) lies in the cell: in its limit piece, and its speed
- * ratio n_t/n in the converter's (compared as n*nu_lo <= n_t <= n*nu_hi,
- * without the division; a piece's end belongs to both pieces, whose
- * cubics meet there). */
+/* Speed n (> 0) lies in the cell: the lookups at n find its pieces, the
+ * limit curve's at n and the converter's at n_t/n (the same division
+ * cell_build takes), as building the cell at n would (a node belongs to
+ * one piece only: the two cubics meet there in exact arithmetic, not to
+ * the bit; found in review). */
 static int cell_holds(const cell *ce, const trial *t, double n)
 {
-    return n >= ce->n_lo && n <= ce->n_hi &&
-           (!t->held || (n * ce->nu_lo <= t->n_t && t->n_t <= n * ce->nu_hi));
+    double nu;
+    if (!(n >= ce->n_lo && n < ce->n_hi))
+        return 0;
+    if (!t->held)
+        return 1;
+    nu = t->n_t / n;
+    return nu >= ce->nu_lo && nu < ce->nu_hi;
 }
 
 /* Halley's method on the cell's cubic from x in (lo, hi): the root, or

@@ -466,13 +466,23 @@ void fuzz_run_checked(const fcsim_vehicle *vehicle, const fcsim_cycle *cycle,
                       int deep)
 {
     step_ctx c;
-    fcsim_summary s;
-    fcsim_error err;
+    fcsim_summary s, quick;
+    fcsim_error err, err2;
     fcsim_status st;
     memset(&c, 0, sizeof c);
     c.deep = deep;
     memset(&err, 0, sizeof err);
+    memset(&err2, 0, sizeof err2);
+    memset(&s, 0, sizeof s);
+    memset(&quick, 0, sizeof quick);
     st = fcsim_run(vehicle, cycle, on_step, &c, &s, &err);
+    /* without a step callback the loop takes shortcuts (a repeated
+     * standing interval books its audit only): the same status, error
+     * and summary, bit for bit */
+    FUZZ_CHECK(fcsim_run(vehicle, cycle, NULL, NULL, &quick, &err2) == st);
+    FUZZ_CHECK(memcmp(&s, &quick, sizeof s) == 0);
+    FUZZ_CHECK(st == FCSIM_OK || (err2.line == err.line &&
+                                  strcmp(err2.message, err.message) == 0));
     if (st != FCSIM_OK) {
         FUZZ_CHECK(st == FCSIM_EINPUT);
         fuzz_check_error(&err, st);

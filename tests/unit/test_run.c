@@ -962,6 +962,30 @@ TEST(run_solve_by_cells_equals_the_bracketed_search)
  * interval -- it used to be flagged overload when the rounding fell
  * below (found in review: 5 of 6 intervals, depending on the last bit),
  * and the cells' solve and the bracketed search agree on it. */
+/* A run-up whose root lands exactly on a full-load node (1300 rpm, from
+ * the 1200-1300 rpm piece): the lookup at 1300 rpm finds the piece
+ * above, so the solve goes on there, as building the cell at the root
+ * did before (found in review: taking the node as part of both pieces
+ * gave fuel 0.3485808111302436 g, 6e-13 relative off, and moved 8 terms
+ * of the summary).  The fuel is compared to 1e-14 relative. */
+TEST(run_root_on_a_node_takes_the_piece_above)
+{
+    static const char cyc[] = "time_s,speed_kmh,gear,lift_mps\n"
+                              "0,0,N,0\n0.25,0,N,0.4\n";
+    char path[] = "/tmp/fcsim-test-XXXXXX";
+    fcsim_vehicle *v = NULL;
+    fcsim_summary s;
+    fcsim_error err;
+    CHECK(fcsim_vehicle_load(REF "vehicle.ini", &v, &err) == FCSIM_OK);
+    CHECK(fcsim_vehicle_set(v, "engine.inertia_kgm2=0.37215017481712115",
+                            "test", &err) == FCSIM_OK);
+    CHECK(temp_file(path, cyc) == 0);
+    CHECK(fcsim_run_file(v, path, NULL, NULL, &s, &err) == FCSIM_OK);
+    CHECK_REL(s.fuel_g, 0.3485808111304559, 1e-14);
+    unlink(path);
+    fcsim_vehicle_free(v);
+}
+
 TEST(run_lugging_without_inertia_is_not_overload)
 {
     static const char cyc[] = "time_s,speed_kmh,gear,lift_mps\n0,0,F,0\n"
@@ -1042,7 +1066,7 @@ static void summaries_agree(const fcsim_vehicle *v, const char *path)
  * cycle stands in gear F while the engine still runs down (no repeat),
  * then reverses from rest across the next batch of intervals: the
  * standing interval's direction must not override the reversing one's
- * (found in review: it flagged the reversing as plugging). */
+ * (found while writing this test: the reversing was flagged as plugging). */
 TEST(run_standing_quick_path_is_exact)
 {
     static const char cyc[] = "time_s,speed_kmh,lift_mps,steer,gear\n"
