@@ -469,14 +469,16 @@ typedef struct fcsim_summary {
 
 /* Called once per interval, in time order, on the thread that called the
  * run.  Return 0 to go on, non-zero to stop the run (the run then returns
- * FCSIM_ESTOPPED; no later step is reported).  The run simulates up to 64
+ * FCSIM_ESTOPPED; no later step is reported).  The run simulates up to 8
  * intervals ahead of the callback: the steps are handed over in batches
  * so that the intervals are computed back to back.  (A cycle read from a
  * pipe is run, and reported, one row at a time, as its rows arrive.) */
 typedef int (*fcsim_step_fn)(void *user, const fcsim_step *step);
 
-/* Run a loaded cycle.  on_step may be NULL.  The vehicle's key relations
- * are checked first.  Returns FCSIM_OK, FCSIM_EINPUT (vehicle relations,
+/* Run a loaded cycle.  on_step may be NULL: the summary is the same bytes
+ * either way, and without a callback the run skips what only the steps
+ * need.  The vehicle's key relations are checked first.  Returns
+ * FCSIM_OK, FCSIM_EINPUT (vehicle relations,
  * or a cycle that needs a key the vehicle lacks, e.g. lifting without
  * [hydraulics] lift_area_cm2), FCSIM_ENOMEM, FCSIM_ESTOPPED, FCSIM_EARG.
  * *summary is written only on FCSIM_OK. */
