@@ -13,7 +13,7 @@
 void help_check(void)
 {
     printf("Usage: %s check VEHICLE.ini [--set SECTION.KEY=VALUE ...] "
-           "[--format text|json]\n"
+           "[--format text|json | -q]\n"
            "Physics report of a vehicle, what to check before trusting a "
            "data set: minimum\n"
            "BSFC, fuel at idle and at rated speed with no load, the largest "
@@ -28,6 +28,9 @@ void help_check(void)
            "(repeatable)\n"
            "  -f, --format text|json      report format on stdout (default "
            "text)\n"
+           "  -q, --quiet                 no report: the exit status, and the "
+           "warnings on\n"
+           "                              stderr as a run prints them\n"
            "  -h, --help                  this help\n\n"
            "Exit status: 0 the vehicle passes (warnings do not change it); "
            "2 usage error;\n"
@@ -38,15 +41,21 @@ void help_check(void)
            prog);
 }
 
+/* Report r's warnings on stderr, as a run prints them. */
+static void print_warnings(const fcsim_report *r)
+{
+    size_t i;
+    for (i = 0; i < fcsim_report_warning_count(r); i++)
+        fprintf(stderr, "%s: warning: %s\n", prog, fcsim_report_warning(r, i));
+}
+
 int print_vehicle_warnings(const fcsim_vehicle *v)
 {
     fcsim_report *r;
     fcsim_error err;
-    size_t i;
     if (fcsim_vehicle_report(v, &r, &err) != FCSIM_OK)
         return report_error(&err);
-    for (i = 0; i < fcsim_report_warning_count(r); i++)
-        fprintf(stderr, "%s: warning: %s\n", prog, fcsim_report_warning(r, i));
+    print_warnings(r);
     fcsim_report_free(r);
     return EXIT_OK;
 }
@@ -332,18 +341,22 @@ int cmd_check(int argc, char **argv)
     static const struct option longs[] = {
         {"set", required_argument, NULL, OPT_SET},
         {"format", required_argument, NULL, OPT_FORMAT},
+        {"quiet", no_argument, NULL, OPT_QUIET},
         {"help", no_argument, NULL, OPT_HELP},
         {NULL, 0, NULL, 0}};
     cli_opts o;
     fcsim_vehicle *v = NULL;
     fcsim_report *r = NULL;
     fcsim_error err;
-    int code = opt_parse(argc, argv, 2, ":s:f:h", longs, &o, check_option,
+    int code = opt_parse(argc, argv, 2, ":s:f:qh", longs, &o, check_option,
                          NULL);
     if (code == EXIT_OK && o.help)
         help_check();
     else if (code == EXIT_OK && o.format == FCSIM_FORMAT_CSV)
         code = usage_error("%s", "check --format: expected text or json");
+    else if (code == EXIT_OK && o.quiet && o.format_given)
+        code = usage_error("%s", "check: -q prints no report, so --format "
+                                 "does nothing; give one of them");
     else if (code == EXIT_OK && o.npos != 1)
         code = usage_error("%s", o.npos < 1 ? "check: expected VEHICLE.ini"
                                             : "check: too many arguments; "
@@ -353,6 +366,8 @@ int cmd_check(int argc, char **argv)
     if (code == EXIT_OK && v) {
         if (fcsim_vehicle_report(v, &r, &err) != FCSIM_OK)
             code = report_error(&err);
+        else if (o.quiet)
+            print_warnings(r);
         else if (o.format == FCSIM_FORMAT_JSON) {
             fcsim_inputs in = cli_inputs(NULL, v, o.sets, o.nsets);
             if (print_json(o.pos[0], r, &in) < 0)
