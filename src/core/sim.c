@@ -312,7 +312,6 @@ static void standing_first(interval *iv)
     iv->prepared = 0;
 }
 
-
 /* Wheel force and resistance energies (row b's grade). */
 FCSIM_HOT void step_roadload(const model *m, const cycle_row *a,
                           const cycle_row *b, interval *iv)

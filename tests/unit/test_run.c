@@ -954,20 +954,14 @@ TEST(run_solve_by_cells_equals_the_bracketed_search)
     free(b.s);
 }
 
-/* Without engine inertia, a truck lifting at a standstill in gear with
- * the lift speed set above what full load allows lugs at the speed
- * where full load carries the stalled converter and the pump; the next
- * intervals start there, at exactly full load or a rounding off it: the
- * engine holds that speed, feasible (the flow is delivered), in every
- * interval -- it used to be flagged overload when the rounding fell
- * below (found in review: 5 of 6 intervals, depending on the last bit),
- * and the cells' solve and the bracketed search agree on it. */
 /* A run-up whose root lands exactly on a full-load node (1300 rpm, from
  * the 1200-1300 rpm piece): the lookup at 1300 rpm finds the piece
  * above, so the solve goes on there, as building the cell at the root
  * did before (found in review: taking the node as part of both pieces
  * gave fuel 0.3485808111302436 g, 6e-13 relative off, and moved 8 terms
- * of the summary).  The fuel is compared to 1e-14 relative. */
+ * of the summary).  The inertia is bisected so that the root falls on
+ * the node; the fuel expected is what 76f61e7 (the cell built at the
+ * root) gave, compared to 1e-14 relative. */
 TEST(run_root_on_a_node_takes_the_piece_above)
 {
     static const char cyc[] = "time_s,speed_kmh,gear,lift_mps\n"
@@ -986,6 +980,14 @@ TEST(run_root_on_a_node_takes_the_piece_above)
     fcsim_vehicle_free(v);
 }
 
+/* Without engine inertia, a truck lifting at a standstill in gear with
+ * the lift speed set above what full load allows lugs at the speed
+ * where full load carries the stalled converter and the pump; the next
+ * intervals start there, at exactly full load or a rounding off it: the
+ * engine holds that speed, feasible (the flow is delivered), in every
+ * interval -- it used to be flagged overload when the rounding fell
+ * below (found in review: 5 of 6 intervals, depending on the last bit),
+ * and the cells' solve and the bracketed search agree on it. */
 TEST(run_lugging_without_inertia_is_not_overload)
 {
     static const char cyc[] = "time_s,speed_kmh,gear,lift_mps\n0,0,F,0\n"
@@ -1019,10 +1021,6 @@ TEST(run_lugging_without_inertia_is_not_overload)
     free(b.s);
 }
 
-/* A standing interval whose engine-side inputs repeat the last one's
- * takes its results: the run is the same bits with and without that
- * shortcut, every step and the summary (the reference truck on the 1.7 m
- * cycle, and with a measured hydraulic-power column). */
 /* The run's summary on cycle path four ways, all the same bytes as a
  * file run with steps and without the standing repeat: from the file
  * and in memory (whose rows the loop reads in place), each with and
@@ -1102,6 +1100,10 @@ TEST(run_standing_quick_path_is_exact)
     fcsim_vehicle_free(v);
 }
 
+/* A standing interval whose engine-side inputs repeat the last one's
+ * takes its results: the run is the same bits with and without that
+ * shortcut, every step and the summary (the reference truck on the 1.7 m
+ * cycle, and with a measured hydraulic-power column). */
 TEST(run_standing_repeat_is_exact)
 {
     /* (a measured -0 kW after 0 kW is passed on as -0, not as the last
